@@ -1,0 +1,8 @@
+"""Where the project's build puts things, for the Python scripts and tests."""
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+FMU = ROOT / "target" / "fmu" / "MarineDiesel.fmu"
+OUT = ROOT / "out"
+
+RPM = 3.141592653589793 / 30.0  # rad/s per rpm
