@@ -1,5 +1,134 @@
-//! Packs target/fmu/MarineDiesel.fmu (issue 3).
+//! Packs target/fmu/MarineDiesel.fmu from the release cdylib, the generated model description,
+//! resources and documentation.
+//!
+//! Usage:
+//!   package-fmu                              build the .fmu next to the binary's target dir
+//!   package-fmu --write-model-description    regenerate modelDescription/modelDescription.xml
+//!   package-fmu --lib PATH --out PATH        explicit library and archive paths
+
+use marine_diesel::fmi::model_description::model_description;
+use marine_diesel::fmi::variables::table;
+use marine_diesel::fmi::{guid, MODEL_IDENTIFIER};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use zip::write::SimpleFileOptions;
+
+const COMMITTED_MD: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/modelDescription/modelDescription.xml"
+);
+
 fn main() {
-    eprintln!("package-fmu: not yet written");
-    std::process::exit(1);
+    if let Err(e) = run() {
+        eprintln!("package-fmu: {e}");
+        std::process::exit(1);
+    }
+}
+
+fn arg_value(args: &[String], flag: &str) -> Option<PathBuf> {
+    args.iter()
+        .position(|a| a == flag)
+        .and_then(|i| args.get(i + 1))
+        .map(PathBuf::from)
+}
+
+fn run() -> Result<(), String> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.iter().any(|a| a == "--write-model-description") {
+        std::fs::write(COMMITTED_MD, model_description())
+            .map_err(|e| format!("{COMMITTED_MD}: {e}"))?;
+        println!("wrote {COMMITTED_MD}");
+        return Ok(());
+    }
+    let exe = std::env::current_exe().map_err(|e| e.to_string())?;
+    let profile_dir = exe.parent().ok_or("no binary directory")?.to_path_buf();
+    let lib = arg_value(&args, "--lib").unwrap_or_else(|| profile_dir.join("libmarine_diesel.so"));
+    let out = arg_value(&args, "--out").unwrap_or_else(|| {
+        profile_dir
+            .parent()
+            .unwrap_or(&profile_dir)
+            .join("fmu")
+            .join(format!("{MODEL_IDENTIFIER}.fmu"))
+    });
+    pack(&lib, &out)?;
+    println!(
+        "wrote {} ({} variables, GUID {})",
+        out.display(),
+        table().variables().len(),
+        marine_diesel::fmi::guid()
+    );
+    Ok(())
+}
+
+fn pack(lib: &Path, out: &Path) -> Result<(), String> {
+    let so = std::fs::read(lib)
+        .map_err(|e| format!("{}: {e} (run cargo build --release first)", lib.display()))?;
+    if let Some(dir) = out.parent() {
+        std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
+    }
+    let file = std::fs::File::create(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    let entries: [(String, Vec<u8>); 4] = [
+        (
+            "modelDescription.xml".into(),
+            model_description().into_bytes(),
+        ),
+        (format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), so),
+        (
+            "resources/README.txt".into(),
+            resources_readme().into_bytes(),
+        ),
+        (
+            "documentation/index.html".into(),
+            documentation().into_bytes(),
+        ),
+    ];
+    for (name, bytes) in entries {
+        zip.start_file(name.as_str(), opts)
+            .map_err(|e| e.to_string())?;
+        zip.write_all(&bytes).map_err(|e| e.to_string())?;
+    }
+    zip.finish().map_err(|e| e.to_string())?;
+    Ok(())
+}
+
+fn resources_readme() -> String {
+    format!(
+        "Resources of the {MODEL_IDENTIFIER} FMU (interface hash {:032x}).\n\
+         The cylinder-pressure surrogate weights will be stored here.\n",
+        guid::interface_hash(MODEL_IDENTIFIER, table())
+    )
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+/// A short page listing the interface, generated from the variable table.
+fn documentation() -> String {
+    let mut rows = String::new();
+    for v in table().variables() {
+        rows.push_str(&format!(
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            escape(&v.name),
+            v.vr,
+            v.causality.as_str(),
+            v.quantity.unit().unwrap_or("1"),
+            escape(&v.description)
+        ));
+    }
+    format!(
+        "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{MODEL_IDENTIFIER}</title></head>\n<body>\n\
+         <h1>{MODEL_IDENTIFIER}</h1>\n\
+         <p>FMI 2.0 co-simulation model of the MAN B&amp;W 6S60MC marine two-stroke diesel \
+         (6 cylinders, 600 mm bore, 2292 mm stroke, 12 240 kW at 105 rpm): a mean value engine \
+         model with crank-angle cylinders sub-stepped inside each communication step. \
+         Any communication step size h &gt; 0 is accepted; parameters apply at \
+         fmi2ExitInitializationMode. Values are in SI units.</p>\n\
+         <table border=\"1\">\n<tr><th>Name</th><th>VR</th><th>Causality</th><th>Unit</th><th>Description</th></tr>\n\
+         {rows}</table>\n</body></html>\n"
+    )
 }

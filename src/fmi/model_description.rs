@@ -1,0 +1,256 @@
+//! modelDescription.xml, written with quick-xml from the variable table (no hand-kept copy).
+
+use super::logger::CATEGORIES;
+use super::units::{Quantity, ALL_QUANTITIES};
+use super::variables::{table, Causality, Table, Variable};
+use super::{guid, MODEL_IDENTIFIER};
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
+use quick_xml::Writer;
+use std::io;
+
+type W = Writer<Vec<u8>>;
+
+fn start(w: &mut W, name: &str, attrs: &[(&str, String)]) -> io::Result<()> {
+    let mut e = BytesStart::new(name);
+    for (k, v) in attrs {
+        e.push_attribute((*k, v.as_str()));
+    }
+    w.write_event(Event::Start(e))
+}
+
+fn empty(w: &mut W, name: &str, attrs: &[(&str, String)]) -> io::Result<()> {
+    let mut e = BytesStart::new(name);
+    for (k, v) in attrs {
+        e.push_attribute((*k, v.as_str()));
+    }
+    w.write_event(Event::Empty(e))
+}
+
+fn end(w: &mut W, name: &str) -> io::Result<()> {
+    w.write_event(Event::End(BytesEnd::new(name)))
+}
+
+fn s(x: impl ToString) -> String {
+    x.to_string()
+}
+
+/// The quantities the table uses (units and types are declared only if used).
+fn used_quantities(t: &Table) -> Vec<Quantity> {
+    ALL_QUANTITIES
+        .iter()
+        .copied()
+        .filter(|q| q.unit().is_some())
+        .filter(|q| t.variables().iter().any(|v| v.quantity == *q))
+        .collect()
+}
+
+/// The complete model description, UTF-8, deterministic (no date stamp).
+pub fn model_description() -> String {
+    let bytes = write(table()).expect("writing to a Vec cannot fail");
+    String::from_utf8(bytes).expect("quick-xml writes UTF-8")
+}
+
+fn write(t: &Table) -> io::Result<Vec<u8>> {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let hash = guid::interface_hash(MODEL_IDENTIFIER, t);
+    start(
+        &mut w,
+        "fmiModelDescription",
+        &[
+            ("fmiVersion", s("2.0")),
+            ("modelName", s(MODEL_IDENTIFIER)),
+            ("guid", guid::format_uuid(hash)),
+            (
+                "description",
+                s("MAN B&W 6S60MC marine two-stroke diesel: mean value engine model with crank-angle cylinders"),
+            ),
+            ("version", s(env!("CARGO_PKG_VERSION"))),
+            ("license", s(env!("CARGO_PKG_LICENSE"))),
+            ("generationTool", s(concat!("MarineDiesel package-fmu ", env!("CARGO_PKG_VERSION")))),
+            ("variableNamingConvention", s("structured")),
+            ("numberOfEventIndicators", s(0)),
+        ],
+    )?;
+    empty(
+        &mut w,
+        "CoSimulation",
+        &[
+            ("modelIdentifier", s(MODEL_IDENTIFIER)),
+            ("needsExecutionTool", s(false)),
+            ("canHandleVariableCommunicationStepSize", s(true)),
+            ("canInterpolateInputs", s(false)),
+            ("maxOutputDerivativeOrder", s(0)),
+            ("canRunAsynchronuously", s(false)),
+            ("canBeInstantiatedOnlyOncePerProcess", s(false)),
+            ("canNotUseMemoryManagementFunctions", s(true)),
+            ("canGetAndSetFMUstate", s(true)),
+            ("canSerializeFMUstate", s(true)),
+            ("providesDirectionalDerivative", s(false)),
+        ],
+    )?;
+    let quantities = used_quantities(t);
+    write_units(&mut w, &quantities)?;
+    write_types(&mut w, &quantities)?;
+    start(&mut w, "LogCategories", &[])?;
+    for (_, name, description) in CATEGORIES {
+        empty(
+            &mut w,
+            "Category",
+            &[("name", s(name)), ("description", s(description))],
+        )?;
+    }
+    end(&mut w, "LogCategories")?;
+    empty(
+        &mut w,
+        "DefaultExperiment",
+        &[
+            ("startTime", s(0.0)),
+            ("stopTime", s(60.0)),
+            ("stepSize", s(0.01)),
+        ],
+    )?;
+    start(&mut w, "ModelVariables", &[])?;
+    for v in t.variables() {
+        write_variable(&mut w, v)?;
+    }
+    end(&mut w, "ModelVariables")?;
+    write_structure(&mut w, t)?;
+    end(&mut w, "fmiModelDescription")?;
+    let mut out = w.into_inner();
+    out.push(b'\n');
+    Ok(out)
+}
+
+fn write_units(w: &mut W, quantities: &[Quantity]) -> io::Result<()> {
+    start(w, "UnitDefinitions", &[])?;
+    for q in quantities {
+        let unit = q.unit().unwrap_or_default();
+        start(w, "Unit", &[("name", s(unit))])?;
+        let b = q.base_unit();
+        let exps = [
+            ("kg", b.kg),
+            ("m", b.m),
+            ("s", b.s),
+            ("K", b.k),
+            ("rad", b.rad),
+        ];
+        let attrs: Vec<(&str, String)> = exps
+            .iter()
+            .filter(|(_, e)| *e != 0)
+            .map(|(k, e)| (*k, s(e)))
+            .collect();
+        empty(w, "BaseUnit", &attrs)?;
+        for d in q.display_units() {
+            let mut attrs = vec![("name", s(d.name)), ("factor", s(d.factor))];
+            if d.offset != 0.0 {
+                attrs.push(("offset", s(d.offset)));
+            }
+            empty(w, "DisplayUnit", &attrs)?;
+        }
+        end(w, "Unit")?;
+    }
+    end(w, "UnitDefinitions")
+}
+
+fn write_types(w: &mut W, quantities: &[Quantity]) -> io::Result<()> {
+    start(w, "TypeDefinitions", &[])?;
+    for q in quantities {
+        let name = q.type_name().unwrap_or_default();
+        start(w, "SimpleType", &[("name", s(name))])?;
+        let mut attrs = vec![
+            ("quantity", s(name)),
+            ("unit", s(q.unit().unwrap_or_default())),
+        ];
+        if let Some(d) = q.display_units().first() {
+            attrs.push(("displayUnit", s(d.name)));
+        }
+        empty(w, "Real", &attrs)?;
+        end(w, "SimpleType")?;
+    }
+    end(w, "TypeDefinitions")
+}
+
+fn write_variable(w: &mut W, v: &Variable) -> io::Result<()> {
+    let mut attrs = vec![
+        ("name", v.name.clone()),
+        ("valueReference", s(v.vr)),
+        ("description", v.description.clone()),
+        ("causality", s(v.causality.as_str())),
+        ("variability", s(v.variability())),
+    ];
+    if let Some(initial) = v.initial() {
+        attrs.push(("initial", s(initial)));
+    }
+    start(w, "ScalarVariable", &attrs)?;
+    let mut attrs = Vec::new();
+    if v.is_real() {
+        if let (Some(ty), Some(unit)) = (v.quantity.type_name(), v.quantity.unit()) {
+            attrs.push(("declaredType", s(ty)));
+            attrs.push(("unit", s(unit)));
+        }
+        if let Some(du) = v.display_unit {
+            attrs.push(("displayUnit", s(du)));
+        }
+        if let Some(x) = v.start {
+            attrs.push(("start", s(x)));
+        }
+        let (lo, hi) = v.range();
+        if let Some(lo) = lo {
+            attrs.push(("min", s(lo)));
+        }
+        if let Some(hi) = hi {
+            attrs.push(("max", s(hi)));
+        }
+    } else if let Some(x) = v.start {
+        attrs.push(("start", s(x != 0.0)));
+    }
+    empty(w, v.type_name(), &attrs)?;
+    end(w, "ScalarVariable")
+}
+
+/// Outputs: computed at the end of each step from the state only (fixed internal step, no
+/// direct feedthrough), so `dependencies=""`. InitialUnknowns: all outputs (initial =
+/// calculated); they depend on the parameters and inputs set before initialization, which is
+/// what an absent `dependencies` attribute declares.
+fn write_structure(w: &mut W, t: &Table) -> io::Result<()> {
+    start(w, "ModelStructure", &[])?;
+    let outputs: Vec<usize> = t
+        .variables()
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .filter_map(|v| t.position(v.vr))
+        .collect();
+    start(w, "Outputs", &[])?;
+    for i in &outputs {
+        empty(
+            w,
+            "Unknown",
+            &[("index", s(i)), ("dependencies", String::new())],
+        )?;
+    }
+    end(w, "Outputs")?;
+    start(w, "InitialUnknowns", &[])?;
+    for i in &outputs {
+        empty(w, "Unknown", &[("index", s(i))])?;
+    }
+    end(w, "InitialUnknowns")?;
+    end(w, "ModelStructure")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_variable_and_unit_appears_once() {
+        let xml = model_description();
+        for v in table().variables() {
+            let needle = format!("name=\"{}\" valueReference=\"{}\"", v.name, v.vr);
+            assert_eq!(xml.matches(&needle).count(), 1, "{}", v.name);
+        }
+        assert!(xml.contains("<DisplayUnit name=\"g/kWh\" factor=\"3600000000\"/>"));
+        assert!(xml.contains("<DisplayUnit name=\"degC\" factor=\"1\" offset=\"-273.15\"/>"));
+        assert!(xml.contains(&format!("guid=\"{}\"", super::super::guid())));
+    }
+}

@@ -1,0 +1,674 @@
+//! THE variable table of the FMU: the one source of truth for value references, names, units,
+//! start values and ranges. `fmi2GetReal`/`fmi2SetReal`/`fmi2GetBoolean`/`fmi2SetBoolean`
+//! dispatch through it and the model description is written from it.
+//!
+//! Adding a variable: push one more entry in [`build`] with a fresh value reference (the blocks
+//! are listed below). Start values of inputs and parameters are not typed in: they are read
+//! through the getter from an engine built with `EngineParams::default()`. Indexed variables
+//! (e.g. `cylinder[3].pressure`) carry their index in `Variable::index`, which the getter and
+//! setter receive; see [`Table::push_indexed`].
+//!
+//! Value reference blocks: 1..=9 inputs, 10..=49 parameters, 100..=199 Real outputs,
+//! 200..=249 Boolean outputs, 1000 + 100*k + i the k-th per-cylinder quantity of cylinder i.
+
+use super::units::Quantity;
+use crate::{Engine, EngineParams};
+use std::collections::HashMap;
+use std::sync::OnceLock;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    /// Fixed parameter: settable before fmi2ExitInitializationMode only.
+    Parameter,
+    Input,
+    Output,
+}
+
+impl Causality {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+        }
+    }
+}
+
+pub type RealGet = fn(&Engine, usize) -> f64;
+pub type RealSet = fn(&mut Engine, usize, f64);
+pub type BoolGet = fn(&Engine, usize) -> bool;
+pub type BoolSet = fn(&mut Engine, usize, bool);
+
+/// How a variable reaches the engine; the `usize` is [`Variable::index`] (0 for scalars).
+#[derive(Clone, Copy)]
+pub enum Access {
+    Real {
+        get: RealGet,
+        set: Option<RealSet>,
+        min: Option<f64>,
+        max: Option<f64>,
+    },
+    Boolean {
+        get: BoolGet,
+        set: Option<BoolSet>,
+    },
+}
+
+/// One row of the table.
+#[derive(Clone)]
+pub struct Variable {
+    pub name: String,
+    pub vr: u32,
+    pub causality: Causality,
+    /// Unit and declared type (Real only; Booleans are `Dimensionless`).
+    pub quantity: Quantity,
+    /// Display unit name, one of `quantity.display_units()`.
+    pub display_unit: Option<&'static str>,
+    pub description: String,
+    pub index: usize,
+    pub access: Access,
+    /// Start value for inputs and parameters (Booleans as 0.0 / 1.0), read from a default engine.
+    pub start: Option<f64>,
+}
+
+impl Variable {
+    pub fn is_real(&self) -> bool {
+        matches!(self.access, Access::Real { .. })
+    }
+
+    pub fn type_name(&self) -> &'static str {
+        if self.is_real() {
+            "Real"
+        } else {
+            "Boolean"
+        }
+    }
+
+    pub fn variability(&self) -> &'static str {
+        match (self.causality, self.is_real()) {
+            (Causality::Parameter, _) => "fixed",
+            (_, true) => "continuous",
+            (_, false) => "discrete",
+        }
+    }
+
+    /// The `initial` attribute; inputs must not have one.
+    pub fn initial(&self) -> Option<&'static str> {
+        match self.causality {
+            Causality::Parameter => Some("exact"),
+            Causality::Input => None,
+            Causality::Output => Some("calculated"),
+        }
+    }
+
+    pub fn range(&self) -> (Option<f64>, Option<f64>) {
+        match self.access {
+            Access::Real { min, max, .. } => (min, max),
+            Access::Boolean { .. } => (None, None),
+        }
+    }
+}
+
+/// The table plus its value-reference index.
+pub struct Table {
+    vars: Vec<Variable>,
+    by_vr: HashMap<u32, usize>,
+}
+
+impl Table {
+    pub fn variables(&self) -> &[Variable] {
+        &self.vars
+    }
+
+    pub fn by_vr(&self, vr: u32) -> Option<&Variable> {
+        self.by_vr.get(&vr).map(|&i| &self.vars[i])
+    }
+
+    pub fn by_name(&self, name: &str) -> Option<&Variable> {
+        self.vars.iter().find(|v| v.name == name)
+    }
+
+    /// 1-based position in `<ModelVariables>`, as `<ModelStructure>` refers to it.
+    pub fn position(&self, vr: u32) -> Option<usize> {
+        self.by_vr.get(&vr).map(|&i| i + 1)
+    }
+
+    fn push(&mut self, v: Variable) {
+        self.push_indexed(v, 0)
+    }
+
+    /// Push a variable whose accessors get `index` (e.g. the cylinder number 1..=6).
+    pub fn push_indexed(&mut self, mut v: Variable, index: usize) {
+        v.index = index;
+        self.vars.push(v);
+    }
+}
+
+fn var(
+    vr: u32,
+    name: &str,
+    causality: Causality,
+    quantity: Quantity,
+    display_unit: Option<&'static str>,
+    description: &str,
+    access: Access,
+) -> Variable {
+    Variable {
+        name: name.to_string(),
+        vr,
+        causality,
+        quantity,
+        display_unit,
+        description: description.to_string(),
+        index: 0,
+        access,
+        start: None,
+    }
+}
+
+fn real_out(
+    vr: u32,
+    name: &str,
+    q: Quantity,
+    du: Option<&'static str>,
+    d: &str,
+    get: RealGet,
+) -> Variable {
+    let access = Access::Real {
+        get,
+        set: None,
+        min: None,
+        max: None,
+    };
+    var(vr, name, Causality::Output, q, du, d, access)
+}
+
+fn bool_out(vr: u32, name: &str, d: &str, get: BoolGet) -> Variable {
+    let access = Access::Boolean { get, set: None };
+    var(
+        vr,
+        name,
+        Causality::Output,
+        Quantity::Dimensionless,
+        None,
+        d,
+        access,
+    )
+}
+
+#[allow(clippy::too_many_arguments)]
+fn real_settable(
+    vr: u32,
+    name: &str,
+    causality: Causality,
+    q: Quantity,
+    du: Option<&'static str>,
+    d: &str,
+    (min, max): (f64, f64),
+    get: RealGet,
+    set: RealSet,
+) -> Variable {
+    let access = Access::Real {
+        get,
+        set: Some(set),
+        min: Some(min),
+        max: Some(max),
+    };
+    var(vr, name, causality, q, du, d, access)
+}
+
+fn bool_param(vr: u32, name: &str, d: &str, get: BoolGet, set: BoolSet) -> Variable {
+    let access = Access::Boolean {
+        get,
+        set: Some(set),
+    };
+    var(
+        vr,
+        name,
+        Causality::Parameter,
+        Quantity::Dimensionless,
+        None,
+        d,
+        access,
+    )
+}
+
+/// vr, name, quantity, display unit, description, getter.
+type OutRow = (
+    u32,
+    &'static str,
+    Quantity,
+    Option<&'static str>,
+    &'static str,
+    RealGet,
+);
+
+/// The table, built once per process (immutable afterwards).
+pub fn table() -> &'static Table {
+    static TABLE: OnceLock<Table> = OnceLock::new();
+    TABLE.get_or_init(build)
+}
+
+fn build() -> Table {
+    use Causality::{Input, Parameter};
+    use Quantity::*;
+    let rpm = Some("rpm");
+    let bar = Some("bar");
+    let degc = Some("degC");
+    let kw = Some("kW");
+    let mut t = Table {
+        vars: Vec::new(),
+        by_vr: HashMap::new(),
+    };
+
+    // Inputs.
+    t.push(real_settable(
+        1,
+        "fuelIndex",
+        Input,
+        Dimensionless,
+        None,
+        "Fuel index (rack), 1 = rated fuel per cycle; with the governor on, the upper rack limit",
+        (0.0, 1.1),
+        |e, _| e.inputs.fuel_index,
+        |e, _, v| e.inputs.fuel_index = v,
+    ));
+    t.push(real_settable(
+        2,
+        "loadTorque",
+        Input,
+        Torque,
+        None,
+        "External load torque on the shaft (added to the propeller law if enabled)",
+        (-1.0e7, 1.0e7),
+        |e, _| e.inputs.load_torque,
+        |e, _, v| e.inputs.load_torque = v,
+    ));
+    t.push(real_settable(
+        3,
+        "speedSetpoint",
+        Input,
+        AngularVelocity,
+        rpm,
+        "Governor speed setpoint",
+        (0.0, 15.0),
+        |e, _| e.inputs.speed_setpoint,
+        |e, _, v| e.inputs.speed_setpoint = v,
+    ));
+
+    // Parameters.
+    t.push(bool_param(
+        10,
+        "governorEnabled",
+        "Rack from the PI governor (fuelIndex is then the upper limit)",
+        |e, _| e.params.governor_enabled,
+        |e, _, v| e.params.governor_enabled = v,
+    ));
+    t.push(bool_param(
+        11,
+        "propellerLawLoad",
+        "Add the built-in propeller law to loadTorque",
+        |e, _| e.params.propeller_law_load,
+        |e, _, v| e.params.propeller_law_load = v,
+    ));
+    t.push(real_settable(
+        12,
+        "initialSpeed",
+        Parameter,
+        AngularVelocity,
+        rpm,
+        "Shaft speed at start",
+        (0.0, 15.0),
+        |e, _| e.params.initial_speed,
+        |e, _, v| e.params.initial_speed = v,
+    ));
+    t.push(real_settable(
+        13,
+        "ambientTemperature",
+        Parameter,
+        Temperature,
+        degc,
+        "Ambient (compressor inlet) air temperature",
+        (223.15, 333.15),
+        |e, _| e.params.ambient_temperature,
+        |e, _, v| e.params.ambient_temperature = v,
+    ));
+    t.push(real_settable(
+        14,
+        "ambientPressure",
+        Parameter,
+        Pressure,
+        bar,
+        "Ambient pressure",
+        (0.8e5, 1.2e5),
+        |e, _| e.params.ambient_pressure,
+        |e, _, v| e.params.ambient_pressure = v,
+    ));
+    t.push(real_settable(
+        15,
+        "coolingWaterTemperature",
+        Parameter,
+        Temperature,
+        degc,
+        "Intercooler cooling water inlet temperature",
+        (273.15, 333.15),
+        |e, _| e.params.cooling_water_temperature,
+        |e, _, v| e.params.cooling_water_temperature = v,
+    ));
+
+    // Real outputs.
+    let outs: [OutRow; 26] = [
+        (
+            100,
+            "shaftSpeed",
+            AngularVelocity,
+            rpm,
+            "Crankshaft speed",
+            |e, _| e.outputs().shaft_speed,
+        ),
+        (
+            101,
+            "brakeTorque",
+            Torque,
+            None,
+            "Brake (shaft) torque",
+            |e, _| e.outputs().brake_torque,
+        ),
+        (102, "brakePower", Power, kw, "Brake power", |e, _| {
+            e.outputs().brake_power
+        }),
+        (
+            103,
+            "indicatedPower",
+            Power,
+            kw,
+            "Indicated power",
+            |e, _| e.outputs().indicated_power,
+        ),
+        (
+            104,
+            "bmep",
+            Pressure,
+            bar,
+            "Brake mean effective pressure",
+            |e, _| e.outputs().bmep,
+        ),
+        (
+            105,
+            "fuelMassFlow",
+            MassFlowRate,
+            None,
+            "Fuel mass flow, all cylinders",
+            |e, _| e.outputs().fuel_mass_flow,
+        ),
+        (
+            106,
+            "sfoc",
+            SpecificFuelConsumption,
+            Some("g/kWh"),
+            "Specific fuel oil consumption",
+            |e, _| e.outputs().sfoc,
+        ),
+        (
+            107,
+            "fuelIndexActual",
+            Dimensionless,
+            None,
+            "Rack after governor and limiters",
+            |e, _| e.outputs().fuel_index_actual,
+        ),
+        (
+            108,
+            "scavengePressure",
+            Pressure,
+            bar,
+            "Scavenge air receiver pressure",
+            |e, _| e.outputs().scavenge_pressure,
+        ),
+        (
+            109,
+            "scavengeTemperature",
+            Temperature,
+            degc,
+            "Scavenge air receiver temperature",
+            |e, _| e.outputs().scavenge_temperature,
+        ),
+        (
+            110,
+            "exhaustReceiverPressure",
+            Pressure,
+            bar,
+            "Exhaust receiver pressure",
+            |e, _| e.outputs().exhaust_receiver_pressure,
+        ),
+        (
+            111,
+            "exhaustReceiverTemperature",
+            Temperature,
+            degc,
+            "Exhaust receiver temperature",
+            |e, _| e.outputs().exhaust_receiver_temperature,
+        ),
+        (
+            112,
+            "turbineOutletTemperature",
+            Temperature,
+            degc,
+            "Turbine outlet temperature",
+            |e, _| e.outputs().turbine_outlet_temperature,
+        ),
+        (
+            113,
+            "turbochargerSpeed",
+            AngularVelocity,
+            rpm,
+            "Turbocharger rotor speed",
+            |e, _| e.outputs().turbocharger_speed,
+        ),
+        (
+            114,
+            "excessAirRatio",
+            Dimensionless,
+            None,
+            "Excess air ratio (lambda)",
+            |e, _| e.outputs().excess_air_ratio,
+        ),
+        (
+            115,
+            "crankAngle",
+            Angle,
+            Some("deg"),
+            "Crank angle, 0..2 pi, cylinder 1 TDC = 0",
+            |e, _| e.outputs().crank_angle,
+        ),
+        (
+            116,
+            "compressorPressureRatio",
+            Dimensionless,
+            None,
+            "Compressor total pressure ratio",
+            |e, _| e.outputs().compressor_pressure_ratio,
+        ),
+        (
+            117,
+            "compressorMassFlow",
+            MassFlowRate,
+            None,
+            "Compressor air mass flow",
+            |e, _| e.outputs().compressor_mass_flow,
+        ),
+        (
+            118,
+            "compressorEfficiency",
+            Dimensionless,
+            None,
+            "Compressor isentropic efficiency",
+            |e, _| e.outputs().compressor_efficiency,
+        ),
+        (
+            119,
+            "turbineMassFlow",
+            MassFlowRate,
+            None,
+            "Turbine gas mass flow",
+            |e, _| e.outputs().turbine_mass_flow,
+        ),
+        (
+            120,
+            "cylinderAirFlow",
+            MassFlowRate,
+            None,
+            "Air mass flow through the cylinders",
+            |e, _| e.outputs().cylinder_air_flow,
+        ),
+        (
+            121,
+            "indicatedTorque",
+            Torque,
+            None,
+            "Indicated torque",
+            |e, _| e.outputs().indicated_torque,
+        ),
+        (
+            122,
+            "frictionTorque",
+            Torque,
+            None,
+            "Friction torque",
+            |e, _| e.outputs().friction_torque,
+        ),
+        (
+            123,
+            "loadTorqueTotal",
+            Torque,
+            None,
+            "Total load torque (external + propeller law)",
+            |e, _| e.outputs().load_torque_total,
+        ),
+        (
+            124,
+            "indicatedEfficiency",
+            Dimensionless,
+            None,
+            "Indicated efficiency",
+            |e, _| e.outputs().indicated_efficiency,
+        ),
+        (
+            125,
+            "fuelPerCycle",
+            Mass,
+            None,
+            "Fuel injected per cylinder per cycle",
+            |e, _| e.outputs().fuel_per_cycle,
+        ),
+    ];
+    for (vr, name, q, du, d, get) in outs {
+        t.push(real_out(vr, name, q, du, d, get));
+    }
+
+    // Boolean outputs.
+    t.push(bool_out(
+        200,
+        "blowerOn",
+        "Auxiliary blower running",
+        |e, _| e.outputs().blower_on,
+    ));
+    t.push(bool_out(
+        201,
+        "surge",
+        "Compressor left of the surge line (flow clamped)",
+        |e, _| e.outputs().surge,
+    ));
+    t.push(bool_out(
+        202,
+        "overspeedTrip",
+        "Fuel cut by the overspeed protection",
+        |e, _| e.outputs().overspeed_trip,
+    ));
+
+    finish(t)
+}
+
+/// Index the table and read the start values of inputs and parameters from a default engine.
+fn finish(mut t: Table) -> Table {
+    let engine = Engine::new(EngineParams::default());
+    for (i, v) in t.vars.iter_mut().enumerate() {
+        if v.causality != Causality::Output {
+            v.start = Some(match v.access {
+                Access::Real { get, .. } => get(&engine, v.index),
+                Access::Boolean { get, .. } => f64::from(u8::from(get(&engine, v.index))),
+            });
+        }
+        t.by_vr.insert(v.vr, i);
+    }
+    t
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn value_references_and_names_are_unique() {
+        let t = table();
+        assert_eq!(t.by_vr.len(), t.vars.len(), "duplicate value reference");
+        let mut names: Vec<&str> = t.vars.iter().map(|v| v.name.as_str()).collect();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), t.vars.len(), "duplicate name");
+    }
+
+    #[test]
+    fn display_units_belong_to_the_quantity() {
+        for v in table().variables() {
+            if let Some(du) = v.display_unit {
+                assert!(v.quantity.display_unit(du).is_some(), "{}", v.name);
+            }
+        }
+    }
+
+    #[test]
+    fn start_values_lie_in_range() {
+        for v in table().variables() {
+            if let (Some(s), (Some(lo), Some(hi))) = (v.start, v.range()) {
+                assert!(s.is_finite() && lo <= s && s <= hi, "{} = {s}", v.name);
+            }
+            assert_eq!(v.start.is_some(), v.causality != Causality::Output);
+        }
+    }
+
+    #[test]
+    fn setters_write_what_getters_read() {
+        let mut e = Engine::new(EngineParams::default());
+        for v in table().variables() {
+            match v.access {
+                Access::Real {
+                    get,
+                    set: Some(set),
+                    min: Some(lo),
+                    max: Some(hi),
+                } => {
+                    let x = lo + 0.37 * (hi - lo);
+                    set(&mut e, v.index, x);
+                    assert_eq!(get(&e, v.index), x, "{}", v.name);
+                }
+                Access::Boolean {
+                    get,
+                    set: Some(set),
+                } => {
+                    let x = !get(&e, v.index);
+                    set(&mut e, v.index, x);
+                    assert_eq!(get(&e, v.index), x, "{}", v.name);
+                }
+                _ => assert_eq!(v.causality, Causality::Output, "{}", v.name),
+            }
+        }
+    }
+
+    #[test]
+    fn speed_setpoint_starts_at_105_rpm() {
+        let v = table().by_name("speedSetpoint").unwrap();
+        let rpm = v.quantity.display_unit("rpm").unwrap();
+        assert!((v.start.unwrap() * rpm.factor - 105.0).abs() < 1e-9);
+    }
+}
