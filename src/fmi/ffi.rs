@@ -620,3 +620,25 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
         i.status_kind(NAME, kind, FMI2_PENDING_STATUS)
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi::instance::Mode;
+
+    #[test]
+    fn a_panic_becomes_fatal_and_stays_fatal() {
+        let log = Logger::new(None, std::ptr::null_mut(), c"p", false);
+        let inst = Box::into_raw(Box::new(Instance::new(log, None, 0)));
+        let c = inst as Fmi2Component;
+        let prev = std::panic::take_hook();
+        std::panic::set_hook(Box::new(|_| {}));
+        let s = unsafe { with(c, "fmi2DoStep", |_| panic!("boom")) };
+        std::panic::set_hook(prev);
+        assert_eq!(s, Fmi2Status::Fatal);
+        assert_eq!(unsafe { (*inst).mode() }, Mode::Fatal);
+        assert_eq!(unsafe { fmi2EnterInitializationMode(c) }, Fmi2Status::Fatal);
+        assert_eq!(unsafe { fmi2Reset(c) }, Fmi2Status::Fatal);
+        unsafe { fmi2FreeInstance(c) };
+    }
+}
