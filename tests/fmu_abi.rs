@@ -502,3 +502,10 @@ fn unsupported_functions_say_why() {
         assert_eq!(i.step(0.0, 0.01), OK);
     }
 }
+
+#[test]
+fn the_loaded_library_is_this_build() {
+    // A stale cdylib would carry another interface: the GUID check would refuse us.
+    let (i, sink) = Inst::try_new("fresh-build", 1, &guid(), false);
+    assert!(i.is_some(), "{:?}", sink.take());
+}

@@ -361,11 +361,11 @@ impl Instance {
                 return Err(self.fail(
                     Fmi2Status::Error,
                     &format!(
-                        "{NAME}: {} = {x} rejected (must be finite, in [{}, {}] {}); value not applied",
+                        "{NAME}: {} = {x} rejected (must be finite, in [{}, {}]{}); value not applied",
                         v.name,
                         lo.unwrap_or(f64::NEG_INFINITY),
                         hi.unwrap_or(f64::INFINITY),
-                        v.quantity.unit().unwrap_or("1")
+                        v.quantity.unit().map(|u| format!(" {u}")).unwrap_or_default()
                     ),
                 ));
             }
@@ -624,6 +624,18 @@ mod tests {
         assert_eq!(i.sim.engine.inputs, before);
         i.set_real(&[fuel], &[0.5]).unwrap();
         assert_eq!(i.sim.engine.inputs.fuel_index, 0.5);
+    }
+
+    #[test]
+    fn invalid_parameters_are_refused_at_exit_of_initialization() {
+        let mut i = inst();
+        i.enter_initialization_mode().unwrap();
+        // Bypass the range check of fmi2SetReal: EngineParams::validate() is the last guard.
+        i.sim.engine.params.ambient_pressure = f64::NAN;
+        assert_eq!(i.exit_initialization_mode(), Err(Fmi2Status::Error));
+        assert_eq!(i.mode(), Mode::InitializationMode);
+        i.sim.engine.params.ambient_pressure = 1.0e5;
+        i.exit_initialization_mode().unwrap();
     }
 
     #[test]

@@ -144,6 +144,32 @@ impl Table {
     }
 }
 
+/// Number of cylinders the indexed names run over.
+pub const CYLINDERS: usize = 6;
+
+/// Value reference of per-cylinder quantity number `k` (0-based) of cylinder `i` (1-based).
+pub fn cylinder_vr(k: u32, i: usize) -> u32 {
+    1000 + 100 * k + i as u32
+}
+
+/// Push `cylinder[1].<field>` ... `cylinder[6].<field>`, an output per cylinder; the getter
+/// receives the cylinder number 1..=6.
+pub fn push_per_cylinder(
+    t: &mut Table,
+    k: u32,
+    field: &str,
+    q: Quantity,
+    du: Option<&'static str>,
+    description: &str,
+    get: RealGet,
+) {
+    for i in 1..=CYLINDERS {
+        let name = format!("cylinder[{i}].{field}");
+        let d = format!("{description}, cylinder {i}");
+        t.push_indexed(real_out(cylinder_vr(k, i), &name, q, du, &d, get), i);
+    }
+}
+
 fn var(
     vr: u32,
     name: &str,
@@ -661,6 +687,34 @@ mod tests {
                     assert_eq!(get(&e, v.index), x, "{}", v.name);
                 }
                 _ => assert_eq!(v.causality, Causality::Output, "{}", v.name),
+            }
+        }
+    }
+
+    #[test]
+    fn per_cylinder_outputs_get_structured_names_and_their_index() {
+        let mut t = build();
+        let n = t.vars.len();
+        // A stand-in getter: the cylinder number itself.
+        push_per_cylinder(
+            &mut t,
+            0,
+            "pressure",
+            Quantity::Pressure,
+            Some("bar"),
+            "Cylinder pressure",
+            |_, i| i as f64,
+        );
+        let t = finish(t);
+        assert_eq!(t.vars.len(), n + CYLINDERS);
+        let e = Engine::new(EngineParams::default());
+        for i in 1..=CYLINDERS {
+            let v = t.by_name(&format!("cylinder[{i}].pressure")).unwrap();
+            assert_eq!(v.vr, 1000 + i as u32);
+            assert_eq!(t.by_vr(v.vr).unwrap().name, v.name);
+            match v.access {
+                Access::Real { get, .. } => assert_eq!(get(&e, v.index), i as f64),
+                Access::Boolean { .. } => panic!("Real expected"),
             }
         }
     }

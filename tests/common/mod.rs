@@ -143,31 +143,36 @@ fmu_api! {
 unsafe impl Sync for Api {}
 unsafe impl Send for Api {}
 
-/// The built cdylib of this crate: `cargo test` builds it next to the test's `deps/` directory.
-/// If it is missing (unusual), build it with the same profile.
+/// The built cdylib of this crate. `cargo test` compiles it (the library has crate types
+/// cdylib + rlib) into `target/<profile>/deps/`, next to the test executable; it copies it up to
+/// `target/<profile>/` only on `cargo build`, so the copy in `deps/` is the fresh one. If neither
+/// exists (unusual), build it with the same profile.
 pub fn library_path() -> PathBuf {
     let exe = std::env::current_exe().expect("test executable path");
-    let profile_dir = exe
-        .parent()
-        .and_then(|d| d.parent())
-        .expect("target/<profile>");
-    let so = profile_dir.join("libmarine_diesel.so");
-    if !so.exists() {
-        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-        let mut cmd = std::process::Command::new(cargo);
-        cmd.args(["build", "--lib"])
-            .current_dir(env!("CARGO_MANIFEST_DIR"));
-        if !cfg!(debug_assertions) {
-            cmd.arg("--release");
-        }
-        let st = cmd.status().expect("run cargo build --lib");
-        assert!(
-            st.success() && so.exists(),
-            "could not build {}",
-            so.display()
-        );
+    let deps = exe.parent().expect("target/<profile>/deps");
+    let profile_dir = deps.parent().expect("target/<profile>");
+    let candidates = [
+        deps.join("libmarine_diesel.so"),
+        profile_dir.join("libmarine_diesel.so"),
+    ];
+    if let Some(so) = candidates.iter().find(|p| p.exists()) {
+        return so.clone();
     }
-    so
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let mut cmd = std::process::Command::new(cargo);
+    cmd.args(["build", "--lib"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"));
+    if !cfg!(debug_assertions) {
+        cmd.arg("--release");
+    }
+    let st = cmd.status().expect("run cargo build --lib");
+    let so = &candidates[1];
+    assert!(
+        st.success() && so.exists(),
+        "could not build {}",
+        so.display()
+    );
+    so.clone()
 }
 
 pub fn api() -> &'static Api {
