@@ -544,10 +544,9 @@ impl Instance {
         if slot.is_null() {
             *slot = Box::into_raw(Box::new(FmuState::new(sim)));
         } else {
-            let existing = self.state_ref(NAME, *slot)?;
-            let existing = existing as *const FmuState as *mut FmuState;
-            // SAFETY: one of our boxes (checked), owned by the importer who passed it to us.
-            unsafe { (*existing).sim = sim };
+            self.state_ref(NAME, *slot)?;
+            // SAFETY: one of our boxes (checked above), handed back to us by the importer.
+            unsafe { (**slot).sim = sim };
         }
         Ok(())
     }
