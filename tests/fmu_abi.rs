@@ -509,3 +509,21 @@ fn the_loaded_library_is_this_build() {
     let (i, sink) = Inst::try_new("fresh-build", 1, &guid(), false);
     assert!(i.is_some(), "{:?}", sink.take());
 }
+
+#[test]
+fn parameters_set_right_after_instantiation_are_applied() {
+    // fmpy and most importers set start values before fmi2EnterInitializationMode.
+    let i = Inst::new("early");
+    assert_eq!(i.set_real(&[vr("initialSpeed")], &[rpm(70.0)]), OK);
+    assert_eq!(i.set_bool(&[vr("governorEnabled")], &[0]), OK);
+    assert_eq!(i.setup(0.0), OK);
+    assert_eq!(i.enter_init(), OK);
+    let w = i.real("shaftSpeed");
+    assert!(
+        (w - rpm(70.0)).abs() < 1e-6 * rpm(70.0),
+        "initialization mode shows the new start: {w}"
+    );
+    assert_eq!(i.exit_init(), OK);
+    assert_eq!(i.get_bool(&[vr("governorEnabled")]).1, vec![0]);
+    assert_eq!(i.real("initialSpeed"), rpm(70.0));
+}
