@@ -3,6 +3,11 @@
 //! The interface is described once, in [`variables`]; the model description, the GUID and the
 //! getters/setters are all derived from that table. [`ffi`] holds the exported C functions, each
 //! a thin wrapper that catches panics and forwards to [`instance::Instance`].
+//!
+//! Build the FMU: `scripts/build-fmu` (writes `target/fmu/MarineDiesel.fmu`). After changing
+//! the table, regenerate the committed description with
+//! `cargo run --bin package-fmu -- --write-model-description`. `scripts/validate-fmu` adds the
+//! exported-symbol count and, where fmpy is installed, `fmpy validate` and a 300 s run.
 
 pub mod clock;
 pub mod ffi;
