@@ -1,11 +1,22 @@
-//! The whole engine: mean value model (and, later, the crank-angle cylinders) advanced in time.
+//! The whole engine: the mean value model advanced in time (the crank-angle cylinders will be
+//! sub-stepped inside the same loop).
 //!
-//! PLACEHOLDER BODY: the public API below is the contract the FMI layer, the tests and the
-//! benchmarks are written against. The physics behind it is being written (issue 2); keep every
-//! public name and signature here stable.
+//! Integration: classical fourth-order Runge-Kutta at a fixed sub-step `SUB_STEP`. The fastest
+//! eigenvalues of the MVEM (exhaust receiver emptying through the turbine, ~ -5 to -25 1/s at
+//! low load) stay far inside RK4's stability region (|lambda h| < 2.78) at 10 ms, and RK4's
+//! error there is far below the model's; a larger step would cut the cost further but leave too
+//! little margin near the turbine's linearised low-pressure band. `step(dt)` takes whole
+//! sub-steps plus one shorter remainder. Discrete states (blower hysteresis, overspeed trip)
+//! switch between sub-steps, never inside one, so a sub-step's derivative is a smooth function.
 
-use crate::params::EngineParams;
+use crate::params::*;
 use crate::snapshot::{Slots, Snapshot};
+use crate::{blower, compressor, friction, gas, governor, intercooler, mean_cylinder};
+use crate::{propeller, receiver, shaft, turbine, turbocharger};
+use std::f64::consts::PI;
+
+/// Fixed internal sub-step, s.
+pub const SUB_STEP: f64 = 0.01;
 
 /// What the user drives: SI units.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -61,6 +72,163 @@ pub struct Outputs {
     pub blower_on: bool,
     pub surge: bool,          // compressor operating left of the surge line (clamped)
     pub overspeed_trip: bool, // fuel cut by the overspeed protection
+    // --- added by the MVEM (issue 2) ---
+    pub exhaust_gas_flow: f64, // kg/s, cylinders to exhaust receiver (air + fuel)
+    pub cylinder_exhaust_temperature: f64, // K, gas leaving the cylinders (6)
+    pub compressor_outlet_temperature: f64, // K, before the intercooler (8)
+    pub intercooler_outlet_temperature: f64, // K (17), after the blowers when on
+    pub intercooler_pressure_drop: f64, // Pa (15)
+    pub turbine_efficiency: f64, // -
+    pub turbine_expansion_ratio: f64, // -, p_em / p_b
+    pub blower_pressure_rise: f64, // Pa, auxiliary blowers (0 when off)
+    pub mechanical_efficiency: f64, // -, brake / indicated (0 when not firing)
+}
+
+impl Snapshot for Outputs {
+    fn visit(&mut self, s: &mut dyn Slots) {
+        let o = self;
+        for v in [
+            &mut o.shaft_speed,
+            &mut o.brake_torque,
+            &mut o.brake_power,
+            &mut o.indicated_power,
+            &mut o.indicated_torque,
+            &mut o.friction_torque,
+            &mut o.load_torque_total,
+            &mut o.bmep,
+            &mut o.fuel_mass_flow,
+            &mut o.fuel_per_cycle,
+            &mut o.sfoc,
+            &mut o.fuel_index_actual,
+            &mut o.scavenge_pressure,
+            &mut o.scavenge_temperature,
+            &mut o.exhaust_receiver_pressure,
+            &mut o.exhaust_receiver_temperature,
+            &mut o.turbine_outlet_temperature,
+            &mut o.turbocharger_speed,
+            &mut o.compressor_pressure_ratio,
+            &mut o.compressor_mass_flow,
+            &mut o.compressor_efficiency,
+            &mut o.turbine_mass_flow,
+            &mut o.cylinder_air_flow,
+            &mut o.excess_air_ratio,
+            &mut o.indicated_efficiency,
+            &mut o.crank_angle,
+            &mut o.exhaust_gas_flow,
+            &mut o.cylinder_exhaust_temperature,
+            &mut o.compressor_outlet_temperature,
+            &mut o.intercooler_outlet_temperature,
+            &mut o.intercooler_pressure_drop,
+            &mut o.turbine_efficiency,
+            &mut o.turbine_expansion_ratio,
+            &mut o.blower_pressure_rise,
+            &mut o.mechanical_efficiency,
+        ] {
+            v.visit(s);
+        }
+        o.blower_on.visit(s);
+        o.surge.visit(s);
+        o.overspeed_trip.visit(s);
+    }
+}
+
+/// The continuous states of the MVEM.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct State {
+    /// Shaft speed, rad/s.
+    pub omega: f64,
+    /// Crank angle of cylinder 1, rad (wrapped to 0..2π between sub-steps).
+    pub theta: f64,
+    /// Turbocharger speed, rad/s.
+    pub omega_tc: f64,
+    /// Scavenge receiver pressure and temperature, Pa, K.
+    pub p_im: f64,
+    pub t_im: f64,
+    /// Exhaust receiver pressure and temperature, Pa, K.
+    pub p_em: f64,
+    pub t_em: f64,
+    /// Governor integral state, rack units.
+    pub gov_integral: f64,
+}
+
+impl State {
+    /// self + h * d
+    #[inline]
+    fn axpy(&self, h: f64, d: &State) -> State {
+        State {
+            omega: self.omega + h * d.omega,
+            theta: self.theta + h * d.theta,
+            omega_tc: self.omega_tc + h * d.omega_tc,
+            p_im: self.p_im + h * d.p_im,
+            t_im: self.t_im + h * d.t_im,
+            p_em: self.p_em + h * d.p_em,
+            t_em: self.t_em + h * d.t_em,
+            gov_integral: self.gov_integral + h * d.gov_integral,
+        }
+    }
+
+    /// Physical guards after every sub-step.
+    #[inline]
+    fn guard(&mut self) {
+        self.omega = finite_or(self.omega, 0.0).clamp(0.0, SHAFT_SPEED_MAX);
+        self.theta = finite_or(self.theta, 0.0).rem_euclid(2.0 * PI);
+        self.omega_tc = finite_or(self.omega_tc, 0.0).clamp(0.0, TC_SPEED_MAX);
+        self.p_im = finite_or(self.p_im, 1.0e5).clamp(P_MIN, P_MAX);
+        self.t_im = finite_or(self.t_im, 300.0).clamp(T_MIN, T_MAX);
+        self.p_em = finite_or(self.p_em, 1.0e5).clamp(P_MIN, P_MAX);
+        self.t_em = finite_or(self.t_em, 300.0).clamp(T_MIN, T_MAX);
+        self.gov_integral = finite_or(self.gov_integral, 0.0).clamp(-2.0, 2.0);
+    }
+}
+
+impl Snapshot for State {
+    fn visit(&mut self, s: &mut dyn Slots) {
+        self.omega.visit(s);
+        self.theta.visit(s);
+        self.omega_tc.visit(s);
+        self.p_im.visit(s);
+        self.t_im.visit(s);
+        self.p_em.visit(s);
+        self.t_em.visit(s);
+        self.gov_integral.visit(s);
+    }
+}
+
+#[inline]
+fn finite_or(v: f64, fallback: f64) -> f64 {
+    if v.is_finite() {
+        v
+    } else {
+        fallback
+    }
+}
+
+/// How the rack is decided in one derivative evaluation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum RackMode {
+    /// Governor (or fuel index with the governor off), shaft free.
+    Normal,
+    /// Rack imposed, shaft speed and governor integral held (steady-state search).
+    HoldSpeed(f64),
+}
+
+/// Everything a derivative evaluation computes, for the outputs.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct Aux {
+    pub rack: f64,
+    pub cyl: mean_cylinder::CylinderPoint,
+    pub friction: f64,
+    pub load: f64,
+    pub m_c: f64,
+    pub pi_c: f64,
+    pub eta_c: f64,
+    pub surge: bool,
+    pub t_tc: f64,
+    pub t_s: f64,
+    pub dp_cooler: f64,
+    pub dp_blower: f64,
+    pub turb: turbine::TurbinePoint,
+    pub m_out: f64,
 }
 
 /// The engine: parameters, inputs, states. Plain data: `Clone` is a complete copy of the state.
@@ -69,22 +237,28 @@ pub struct Engine {
     pub params: EngineParams,
     pub inputs: Inputs,
     time: f64,
-    omega: f64,
+    x: State,
+    blower_on: bool,
+    overspeed_trip: bool,
     outputs: Outputs,
 }
 
 impl Engine {
-    /// A new engine in steady state at `params.initial_speed` on the propeller law.
+    /// A new engine in steady state at `params.initial_speed` on the propeller law (plus a zero
+    /// external load). With the governor on, the setpoint is the initial speed and `fuel_index`
+    /// stays 1.0 (the upper limit); with it off, `fuel_index` is set to the steady rack.
     pub fn new(params: EngineParams) -> Engine {
         let mut e = Engine {
-            omega: params.initial_speed,
             params,
             inputs: Inputs::default(),
             time: 0.0,
+            x: State::default(),
+            blower_on: false,
+            overspeed_trip: false,
             outputs: Outputs::default(),
         };
-        e.inputs.speed_setpoint = e.params.initial_speed;
-        e.refresh_outputs();
+        let speed = e.params.initial_speed;
+        e.settle_at(speed);
         e
     }
 
@@ -95,10 +269,24 @@ impl Engine {
         *self = Engine::new(self.params.clone());
         self.inputs = inputs;
         self.time = time;
+        self.refresh_outputs();
     }
 
-    /// Advance by `dt` seconds (any dt > 0) with fixed internal sub-steps.
+    /// Advance by `dt` seconds (any dt > 0) with fixed internal sub-steps of `SUB_STEP` plus a
+    /// shorter remainder.
     pub fn step(&mut self, dt: f64) {
+        if dt.is_nan() || dt <= 0.0 || dt.is_infinite() {
+            return;
+        }
+        let whole = (dt / SUB_STEP).floor();
+        let n = whole as u64;
+        let rest = dt - whole * SUB_STEP;
+        for _ in 0..n {
+            self.sub_step(SUB_STEP, RackMode::Normal);
+        }
+        if rest > 1e-12 {
+            self.sub_step(rest, RackMode::Normal);
+        }
         self.time += dt;
         self.refresh_outputs();
     }
@@ -111,8 +299,256 @@ impl Engine {
         &self.outputs
     }
 
-    fn refresh_outputs(&mut self) {
-        self.outputs.shaft_speed = self.omega;
+    /// The continuous states (read only).
+    pub fn state(&self) -> &State {
+        &self.x
+    }
+
+    /// One RK4 sub-step of length `h`, then the discrete switches.
+    pub(crate) fn sub_step(&mut self, h: f64, mode: RackMode) {
+        let x0 = self.x;
+        let (k1, _) = self.derivatives(&x0, mode);
+        let (k2, _) = self.derivatives(&x0.axpy(0.5 * h, &k1), mode);
+        let (k3, _) = self.derivatives(&x0.axpy(0.5 * h, &k2), mode);
+        let (k4, _) = self.derivatives(&x0.axpy(h, &k3), mode);
+        let mut x = x0;
+        x = x.axpy(h / 6.0, &k1);
+        x = x.axpy(h / 3.0, &k2);
+        x = x.axpy(h / 3.0, &k3);
+        x = x.axpy(h / 6.0, &k4);
+        x.guard();
+        self.x = x;
+        self.blower_on = blower::switch(self.blower_on, x.p_im, self.params.ambient_pressure);
+        self.overspeed_trip = governor::overspeed(self.overspeed_trip, x.omega);
+    }
+
+    /// Sanitised inputs: non-finite values fall back to safe ones, torque magnitude bounded.
+    #[inline]
+    fn clean_inputs(&self, omega: f64) -> (f64, f64, f64) {
+        let u = &self.inputs;
+        let fuel = if u.fuel_index.is_finite() {
+            u.fuel_index.clamp(0.0, RACK_MAX)
+        } else {
+            0.0
+        };
+        let load = finite_or(u.load_torque, 0.0).clamp(-LOAD_TORQUE_MAX, LOAD_TORQUE_MAX);
+        let set = finite_or(u.speed_setpoint, omega).clamp(0.0, SHAFT_SPEED_MAX);
+        (fuel, load, set)
+    }
+
+    /// The right-hand side of the MVEM at state `x`: time derivatives and the algebraic values.
+    pub(crate) fn derivatives(&self, x: &State, mode: RackMode) -> (State, Aux) {
+        let p = &self.params;
+        let p_a = p.ambient_pressure;
+        let t_a = p.ambient_temperature;
+        let omega = x.omega.clamp(0.0, SHAFT_SPEED_MAX);
+        let omega_tc = x.omega_tc.clamp(0.0, TC_SPEED_MAX);
+        let p_im = x.p_im.clamp(P_MIN, P_MAX);
+        let t_im = x.t_im.clamp(T_MIN, T_MAX);
+        let p_em = x.p_em.clamp(P_MIN, P_MAX);
+        let t_em = x.t_em.clamp(T_MIN, T_MAX);
+        let (fuel_index, load_ext, setpoint) = self.clean_inputs(omega);
+
+        // Governor (29) and limiters.
+        let (rack, gov_rate) = match mode {
+            RackMode::Normal => {
+                let g = governor::governor(
+                    p.governor_enabled,
+                    p.governor_gain,
+                    p.governor_integral_time,
+                    x.gov_integral,
+                    setpoint,
+                    omega,
+                    fuel_index,
+                    p_im,
+                    t_im,
+                    self.overspeed_trip,
+                );
+                (g.rack, g.integral_rate)
+            }
+            RackMode::HoldSpeed(r) => (r, 0.0),
+        };
+
+        // Cylinders (1)-(6).
+        let cyl = mean_cylinder::cylinders(omega, rack, p_im, t_im);
+        let m_out = cyl.air_flow + cyl.fuel_flow;
+
+        // Compressor (8), (9), intercooler (15)-(17) and blowers in series:
+        // p_s = p_im + dp_cooler(m_c) - dp_blower(m_c). The implicit loop is closed by two
+        // fixed-point passes from the cylinder air flow; the map is steep (dm/dpi ~ -8 kg/s)
+        // and the cooler drop and blower rise small, so each pass contracts the error >5x.
+        let air_in = gas::air(t_a);
+        let mu = air_in.r / air_in.cp;
+        let nu = compressor::corrected_speed(omega_tc, t_a);
+        let rho = p_im / (gas::R_AIR * t_im);
+        let mut m_c = cyl.air_flow;
+        let mut point = compressor::map(nu, 0.0, p_a, t_a);
+        let mut h = 0.0;
+        let mut pi_c = 1.0;
+        let mut dp_cooler = 0.0;
+        let mut dp_blower = 0.0;
+        for _ in 0..2 {
+            dp_cooler = intercooler::pressure_drop(m_c, rho);
+            dp_blower = blower::pressure_rise(self.blower_on, m_c);
+            pi_c = (p_im + dp_cooler - dp_blower) / p_a;
+            h = compressor::head(pi_c, mu);
+            point = compressor::map(nu, h, p_a, t_a);
+            m_c = point.mass_flow;
+        }
+        let eta_c = point.efficiency;
+        let t_tc = compressor::outlet_temperature(t_a, h, eta_c);
+        let t_s = intercooler::outlet_temperature(t_tc, p.cooling_water_temperature)
+            + blower::temperature_rise(dp_blower, rho, air_in.cp);
+        let p_c = compressor::power(m_c, air_in.cp, t_a, h, eta_c);
+
+        // Turbine (10)-(13); back pressure rises with the square of the exhaust flow.
+        let exh = gas::exhaust(t_em, cyl.exhaust_phi);
+        let p_b = p_a + BACK_PRESSURE_MCR * (m_out / EXHAUST_FLOW_MCR).powi(2);
+        let turb = turbine::turbine(p_em, t_em, exh.r, exh.cp, exh.k, p_b, omega_tc);
+
+        // Rotor (14).
+        let d_omega_tc = turbocharger::acceleration(turb.power, p_c, omega_tc);
+
+        // Scavenge receiver (7): compressor and blower in, cylinders out.
+        let air_im = gas::air(t_im);
+        let (d_p_im, d_t_im) = receiver::derivatives(
+            V_SCAVENGE,
+            p_im,
+            t_im,
+            air_im.r,
+            air_im.k,
+            air_im.cp,
+            m_c * t_s,
+            m_c,
+            cyl.air_flow,
+            0.0,
+        );
+
+        // Exhaust receiver (18): cylinders in, turbine out, wall loss Q_wem.
+        let q_wem = EXHAUST_RECEIVER_UA * (t_em - t_a);
+        let (d_p_em, d_t_em) = receiver::derivatives(
+            V_EXHAUST,
+            p_em,
+            t_em,
+            exh.r,
+            exh.k,
+            exh.cp,
+            m_out * cyl.exhaust_temperature,
+            m_out,
+            turb.mass_flow,
+            q_wem,
+        );
+
+        // Shaft.
+        let t_f = friction::torque(omega);
+        let load = load_ext
+            + if p.propeller_law_load {
+                propeller::torque(omega)
+            } else {
+                0.0
+            };
+        let d_omega = match mode {
+            RackMode::Normal => shaft::acceleration(x.omega, cyl.torque, t_f, load),
+            RackMode::HoldSpeed(_) => 0.0,
+        };
+
+        let d = State {
+            omega: d_omega,
+            theta: omega,
+            omega_tc: d_omega_tc,
+            p_im: d_p_im,
+            t_im: d_t_im,
+            p_em: d_p_em,
+            t_em: d_t_em,
+            gov_integral: gov_rate,
+        };
+        let aux = Aux {
+            rack,
+            cyl,
+            friction: t_f,
+            load,
+            m_c,
+            pi_c,
+            eta_c,
+            surge: point.surge,
+            t_tc,
+            t_s,
+            dp_cooler,
+            dp_blower,
+            turb,
+            m_out,
+        };
+        (d, aux)
+    }
+
+    /// Recompute the outputs from the current state.
+    pub(crate) fn refresh_outputs(&mut self) {
+        let (_, a) = self.derivatives(&self.x, RackMode::Normal);
+        self.write_outputs(&a);
+    }
+
+    pub(crate) fn write_outputs(&mut self, a: &Aux) {
+        let x = self.x;
+        let o = &mut self.outputs;
+        let turb = a.turb;
+        o.shaft_speed = x.omega;
+        o.indicated_torque = a.cyl.torque;
+        o.friction_torque = a.friction;
+        o.brake_torque = a.cyl.torque - a.friction;
+        o.brake_power = o.brake_torque * x.omega;
+        o.indicated_power = a.cyl.torque * x.omega;
+        o.load_torque_total = a.load;
+        o.bmep = o.brake_torque * 2.0 * PI * NST / (N_CYL * VD);
+        o.fuel_mass_flow = a.cyl.fuel_flow;
+        o.fuel_per_cycle = a.cyl.fuel_per_cycle;
+        o.sfoc = if o.brake_power > 1.0e3 {
+            a.cyl.fuel_flow / o.brake_power
+        } else {
+            0.0
+        };
+        o.fuel_index_actual = a.rack;
+        o.scavenge_pressure = x.p_im;
+        o.scavenge_temperature = x.t_im;
+        o.exhaust_receiver_pressure = x.p_em;
+        o.exhaust_receiver_temperature = x.t_em;
+        o.turbine_outlet_temperature = turb.outlet_temperature;
+        o.turbocharger_speed = x.omega_tc;
+        o.compressor_pressure_ratio = a.pi_c;
+        o.compressor_mass_flow = a.m_c;
+        o.compressor_efficiency = a.eta_c;
+        o.turbine_mass_flow = turb.mass_flow;
+        o.cylinder_air_flow = a.cyl.air_flow;
+        o.excess_air_ratio = a.cyl.alpha;
+        o.indicated_efficiency = a.cyl.eta_i;
+        o.crank_angle = x.theta;
+        o.blower_on = self.blower_on;
+        o.surge = a.surge;
+        o.overspeed_trip = self.overspeed_trip;
+        o.exhaust_gas_flow = a.m_out;
+        o.cylinder_exhaust_temperature = a.cyl.exhaust_temperature;
+        o.compressor_outlet_temperature = a.t_tc;
+        o.intercooler_outlet_temperature = a.t_s;
+        o.intercooler_pressure_drop = a.dp_cooler;
+        o.turbine_efficiency = turb.efficiency;
+        o.turbine_expansion_ratio = turb.expansion_ratio;
+        o.blower_pressure_rise = a.dp_blower;
+        o.mechanical_efficiency = if a.cyl.torque > 0.0 {
+            o.brake_torque / a.cyl.torque
+        } else {
+            0.0
+        };
+    }
+
+    pub(crate) fn state_mut(&mut self) -> &mut State {
+        &mut self.x
+    }
+
+    pub(crate) fn set_blower(&mut self, on: bool) {
+        self.blower_on = on;
+    }
+
+    pub(crate) fn set_trip(&mut self, on: bool) {
+        self.overspeed_trip = on;
     }
 }
 
@@ -123,6 +559,9 @@ impl Snapshot for Engine {
         self.inputs.load_torque.visit(s);
         self.inputs.speed_setpoint.visit(s);
         self.time.visit(s);
-        self.omega.visit(s);
+        self.x.visit(s);
+        self.blower_on.visit(s);
+        self.overspeed_trip.visit(s);
+        self.outputs.visit(s);
     }
 }

@@ -4,11 +4,24 @@
 //! The physics (everything but `fmi`) knows nothing of FMI; `fmi` is a thin shell around
 //! [`engine::Engine`].
 
+pub mod blower;
+pub mod compressor;
 pub mod cylinder;
 pub mod engine;
 pub mod fmi;
+pub mod friction;
+pub mod gas;
+pub mod governor;
+pub mod intercooler;
+pub mod mean_cylinder;
 pub mod params;
+pub mod propeller;
+pub mod receiver;
+pub mod shaft;
 pub mod snapshot;
+pub mod steady;
+pub mod turbine;
+pub mod turbocharger;
 
 pub use engine::{Engine, Inputs, Outputs};
 pub use params::EngineParams;

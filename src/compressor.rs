@@ -1,0 +1,208 @@
+//! Compressor: map (speed lines of mass flow and efficiency against pressure ratio), outlet
+//! temperature (8) and absorbed power/torque (9).
+//!
+//! The map is written in the isentropic head h = pi^mu - 1 (mu = R/cp), corrected speed nu and
+//! a position x along the speed line (0 at the head peak, 1 at pi = 1):
+//!
+//!   h = nu^2 H_MAX (1 - x^4),   m_corr = nu^2 (M_PEAK + M_SPAN x)
+//!
+//! so that x = (1 - h/(nu^2 H_MAX))^(1/4) (two square roots, no powf). Head ~ speed^2 follows
+//! the fan law; flow ~ speed^2 (steeper than the fan law's speed^1) makes the surge line
+//! x = MAP_X_SURGE a straight line m ~ h through the origin, the near-linear surge line of
+//! high-pressure turbocharger compressors, and keeps the two-stroke's operating line
+//! (m ~ p_im n) some 25-35 % right of it at every load. The speed lines are flat near the
+//! peak and steep towards choke, like a real centrifugal map. Left of the surge line the flow
+//! continues linearly with the surge-point slope down to zero: defined and monotone, and
+//! flagged as surge.
+
+use crate::params::*;
+
+/// One point of the map.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MapPoint {
+    /// Actual mass flow, kg/s.
+    pub mass_flow: f64,
+    /// Isentropic efficiency, -.
+    pub efficiency: f64,
+    /// Operating left of the surge line (flow clamped to the extrapolated characteristic).
+    pub surge: bool,
+}
+
+/// Lowest corrected speed the map shape uses: a stopped compressor is a flow resistance.
+const NU_FLOOR: f64 = 0.1;
+
+/// Isentropic head h = pi^mu - 1 for pressure ratio `pi` and mu = (k-1)/k.
+#[inline]
+pub fn head(pi: f64, mu: f64) -> f64 {
+    (mu * pi.max(0.05).ln()).exp() - 1.0
+}
+
+/// Corrected speed nu of a rotor speed `omega_tc` (rad/s) at inlet temperature `t_in`.
+#[inline]
+pub fn corrected_speed(omega_tc: f64, t_in: f64) -> f64 {
+    omega_tc.max(0.0) / TC_SPEED_REF * (MAP_T_REF / t_in).sqrt()
+}
+
+/// The map at corrected speed `nu` and head `h`, inlet `p_in`, `t_in`.
+pub fn map(nu: f64, h: f64, p_in: f64, t_in: f64) -> MapPoint {
+    let nu = nu.max(NU_FLOOR);
+    let h_max = nu * nu * MAP_H_MAX;
+    let h_surge = h_max * (1.0 - MAP_X_SURGE.powi(4));
+    let (m_corr, x, surge) = if h <= h_surge {
+        let x = (1.0 - h / h_max).sqrt().sqrt();
+        (nu * nu * (MAP_M_PEAK + MAP_M_SPAN * x), x, false)
+    } else {
+        // dm/dh at the surge point: m = nu^2 (M_PEAK + M_SPAN x), dx/dh = -1/(4 h_max x^3).
+        let slope = -nu * nu * MAP_M_SPAN / (4.0 * h_max * MAP_X_SURGE.powi(3));
+        let m_s = nu * nu * (MAP_M_PEAK + MAP_M_SPAN * MAP_X_SURGE);
+        ((m_s + slope * (h - h_surge)).max(0.0), MAP_X_SURGE, true)
+    };
+    let dx = x.min(1.0) - ETA_C_X_OPT;
+    let dn = nu - ETA_C_NU_OPT;
+    let eta = (ETA_C_MAX * (1.0 - ETA_C_CX * dx * dx - ETA_C_CN * dn * dn)).clamp(0.40, ETA_C_MAX);
+    let flow_scale = (p_in / MAP_P_REF) * (MAP_T_REF / t_in).sqrt();
+    MapPoint {
+        mass_flow: m_corr * flow_scale,
+        efficiency: eta,
+        surge,
+    }
+}
+
+/// Outlet temperature (8), K. For h < 0 (pressure ratio below 1, the wheel is driven by the
+/// flow) the loss heats the gas less than the ideal expansion cools it.
+#[inline]
+pub fn outlet_temperature(t_in: f64, h: f64, eta: f64) -> f64 {
+    if h >= 0.0 {
+        t_in * (1.0 + h / eta)
+    } else {
+        t_in * (1.0 + h * eta)
+    }
+}
+
+/// Absorbed power, W: m cp T_a h / eta (9) times omega_tc; negative when turbining (h < 0).
+#[inline]
+pub fn power(mass_flow: f64, cp: f64, t_in: f64, h: f64, eta: f64) -> f64 {
+    if h >= 0.0 {
+        mass_flow * cp * t_in * h / eta
+    } else {
+        mass_flow * cp * t_in * h * eta
+    }
+}
+
+/// Absorbed torque (9), N·m, with the rotor speed floored (no division by zero at standstill).
+#[inline]
+pub fn torque(power: f64, omega_tc: f64) -> f64 {
+    power / omega_tc.max(TC_SPEED_FLOOR)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    const MU: f64 = 287.05 / 1004.8;
+
+    fn flow(nu: f64, pi: f64) -> MapPoint {
+        map(nu, head(pi, MU), MAP_P_REF, MAP_T_REF)
+    }
+
+    #[test]
+    fn speed_lines_are_monotone_and_smooth() {
+        // Along each speed line, in head normalised by its peak head, through the surge line
+        // (at 0.9919) and into the extrapolated part: flow never rises, and consecutive slopes
+        // differ by less than 50 % (no kink: the continuation left of surge is C1).
+        for i in 2..=12 {
+            let nu = 0.1 * i as f64;
+            let h_max = nu * nu * MAP_H_MAX;
+            let mut prev: Option<(f64, f64)> = None;
+            for j in 0..1000 {
+                let h = h_max * (-0.5 + 1.5 * j as f64 / 1000.0);
+                let m = map(nu, h, MAP_P_REF, MAP_T_REF).mass_flow;
+                assert!(m.is_finite() && m >= 0.0);
+                if m == 0.0 {
+                    break;
+                }
+                if let Some((m_prev, d_prev)) = prev {
+                    let d = m - m_prev;
+                    assert!(d <= 0.0, "flow rises with pi at nu {nu}, h {h}");
+                    if d_prev < 0.0 {
+                        assert!(
+                            (d - d_prev).abs() <= 0.5 * d_prev.abs(),
+                            "kink at nu {nu}, h {h}"
+                        );
+                    }
+                    prev = Some((m, d));
+                } else {
+                    prev = Some((m, 0.0));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn flow_rises_with_speed_at_fixed_pressure_ratio() {
+        for j in 0..30 {
+            let pi = 1.0 + 0.1 * j as f64;
+            let mut last = -1.0;
+            for i in 1..=12 {
+                let m = flow(0.1 * i as f64, pi).mass_flow;
+                assert!(m >= last, "pi {pi}, nu {}", 0.1 * i as f64);
+                last = m;
+            }
+        }
+    }
+
+    #[test]
+    fn surge_line_is_flagged_and_defined() {
+        // Below the surge head: no surge; above it: surge, finite flow, flow still monotone.
+        let nu = 1.0;
+        let h_s = MAP_H_MAX * (1.0 - MAP_X_SURGE.powi(4));
+        let below = map(nu, h_s * (1.0 - 1e-7), MAP_P_REF, MAP_T_REF);
+        let above = map(nu, h_s * (1.0 + 1e-7), MAP_P_REF, MAP_T_REF);
+        assert!(!below.surge && above.surge);
+        assert!((below.mass_flow - above.mass_flow).abs() < 1e-3);
+        let far = map(nu, 10.0, MAP_P_REF, MAP_T_REF);
+        assert!(far.surge && far.mass_flow == 0.0 && far.efficiency.is_finite());
+        // The surge line moves to higher flow and pressure ratio with speed.
+        let s = |nu: f64| {
+            let h = nu * nu * h_s;
+            (map(nu, h * 0.9999, MAP_P_REF, MAP_T_REF).mass_flow, h)
+        };
+        assert!(s(1.0).0 > s(0.7).0 && s(1.0).1 > s(0.7).1);
+    }
+
+    #[test]
+    fn rated_point_is_near_peak_efficiency() {
+        let rated = flow(1.0, 3.58);
+        assert!(
+            (rated.mass_flow - 29.0).abs() < 1.0,
+            "m {}",
+            rated.mass_flow
+        );
+        let mut best = 0.0f64;
+        for i in 3..=12 {
+            for j in 0..300 {
+                let p = flow(0.1 * i as f64, 1.0 + 0.01 * j as f64);
+                if !p.surge {
+                    best = best.max(p.efficiency);
+                }
+            }
+        }
+        assert!(
+            rated.efficiency > best - 0.01,
+            "{} vs {best}",
+            rated.efficiency
+        );
+    }
+
+    #[test]
+    fn stopped_and_reverse_conditions_are_finite() {
+        for &nu in &[0.0, 1e-9, 0.05] {
+            for &pi in &[0.5, 0.99, 1.0, 1.01, 4.0] {
+                let p = flow(nu, pi);
+                assert!(p.mass_flow.is_finite() && p.efficiency.is_finite());
+            }
+        }
+        let t = outlet_temperature(298.0, head(3.6, MU), 0.85);
+        assert!(t > 440.0 && t < 470.0, "T_tc {t}");
+        assert!(torque(1.0e6, 0.0).is_finite());
+    }
+}

@@ -1,0 +1,121 @@
+//! PI speed governor (29) with rack limits, back-calculation anti-windup, a scavenge-pressure
+//! (smoke) limiter, a torque limiter and the overspeed trip.
+//!
+//! P(t) = K_p (e + 1/T_i int e dt), e the speed error relative to MCR speed. The integral is
+//! kept as the state I (in rack units): u = K_p e + I, dI/dt = K_p/T_i e + (r - u)/T_t, where r
+//! is u after the limits; the second term bleeds I back whenever a limit holds (no windup).
+
+use crate::mean_cylinder::air_per_cycle;
+use crate::params::*;
+
+/// What the governor decides at one state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GovernorPoint {
+    /// Rack after governor, limiters and trip.
+    pub rack: f64,
+    /// dI/dt of the integral state.
+    pub integral_rate: f64,
+}
+
+/// Upper rack limit of the scavenge-pressure limiter: fuel for alpha = SCAV_LIMIT_ALPHA.
+#[inline]
+pub fn scavenge_limit(p_im: f64, t_im: f64) -> f64 {
+    let fuel = air_per_cycle(p_im, t_im) / (L0 * PHI_S * SCAV_LIMIT_ALPHA);
+    (fuel / FUEL_PER_CYCLE_REF).max(SCAV_LIMIT_FLOOR)
+}
+
+/// Upper rack limit of the torque limiter at shaft speed `omega`.
+#[inline]
+pub fn torque_limit(omega: f64) -> f64 {
+    (TQ_LIMIT_A + TQ_LIMIT_B * omega.max(0.0) / MCR_SPEED).min(RACK_MAX)
+}
+
+/// The governor. `enabled` false: rack = `fuel_index` (clamped), I tracks it (bumpless).
+#[allow(clippy::too_many_arguments)]
+pub fn governor(
+    enabled: bool,
+    gain: f64,
+    integral_time: f64,
+    integral: f64,
+    setpoint: f64,
+    omega: f64,
+    fuel_index: f64,
+    p_im: f64,
+    t_im: f64,
+    tripped: bool,
+) -> GovernorPoint {
+    let fuel_index = fuel_index.clamp(0.0, RACK_MAX);
+    let e = (setpoint - omega) / MCR_SPEED;
+    let u = gain * e + integral;
+    if !enabled {
+        return GovernorPoint {
+            rack: if tripped { 0.0 } else { fuel_index },
+            integral_rate: (fuel_index - u) / GOV_TRACKING_TIME,
+        };
+    }
+    let upper = fuel_index
+        .min(scavenge_limit(p_im, t_im))
+        .min(torque_limit(omega));
+    let r = u.clamp(0.0, upper);
+    GovernorPoint {
+        rack: if tripped { 0.0 } else { r },
+        integral_rate: gain / integral_time * e + (r - u) / GOV_TRACKING_TIME,
+    }
+}
+
+/// Overspeed trip with reset: trips above OVERSPEED_TRIP, resets below OVERSPEED_RESET.
+#[inline]
+pub fn overspeed(tripped: bool, omega: f64) -> bool {
+    if tripped {
+        omega >= OVERSPEED_RESET
+    } else {
+        omega > OVERSPEED_TRIP
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn limits_and_anti_windup() {
+        // Large positive error: rack at the fuel index limit, integral bleeds towards it.
+        let g = governor(
+            true,
+            6.0,
+            2.0,
+            5.0,
+            MCR_SPEED,
+            0.5 * MCR_SPEED,
+            0.8,
+            3.5e5,
+            313.0,
+            false,
+        );
+        assert_eq!(g.rack, 0.8);
+        assert!(g.integral_rate < 0.0);
+        // Low boost: the scavenge limiter holds.
+        let g = governor(
+            true,
+            6.0,
+            2.0,
+            1.0,
+            MCR_SPEED,
+            0.9 * MCR_SPEED,
+            1.1,
+            1.2e5,
+            310.0,
+            false,
+        );
+        assert!((g.rack - scavenge_limit(1.2e5, 310.0)).abs() < 1e-12 && g.rack < 1.0);
+        // Trip cuts the fuel, even with the governor off.
+        assert_eq!(
+            governor(false, 6.0, 2.0, 0.0, 0.0, 0.0, 1.0, 1e5, 300.0, true).rack,
+            0.0
+        );
+        assert!(overspeed(false, 1.08 * MCR_SPEED));
+        assert!(overspeed(true, 1.02 * MCR_SPEED));
+        assert!(!overspeed(true, 0.99 * MCR_SPEED));
+        assert!(torque_limit(0.0) < torque_limit(MCR_SPEED));
+    }
+}

@@ -1,0 +1,160 @@
+//! Turbine as a nozzle (10)-(12) with an efficiency that depends on the blade speed ratio, its
+//! power and torque (13) and its outlet temperature.
+//!
+//! The equivalent nozzle works on the stage pressure ratio sqrt(p_b/p_em): in a 50 % reaction
+//! stage stator and rotor each expand about half the pressure ratio (in logarithm), so the
+//! turbine swallows like a nozzle at that ratio and chokes only at pi_t ~ 3.4. A single nozzle
+//! on the whole ratio would be nearly choked already at pi_t = 1.4 and starve the turbocharger
+//! at part load; the stage form follows the measured swallowing capacity of radial and axial
+//! TC turbines (Stodola's ellipse law) within a few per cent.
+
+use crate::params::*;
+
+/// Below this 1 - p_b/p_em the flow function is continued linearly to zero (and, for
+/// p_em < p_b, to a small reverse flow): the exact psi has an infinite slope at pi_t = 1, which
+/// would make the exhaust receiver infinitely stiff at low load.
+const LINEAR_BAND: f64 = 0.02;
+
+/// Result of the turbine at one state.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct TurbinePoint {
+    /// Mass flow, kg/s (negative: back flow through a barely loaded turbine).
+    pub mass_flow: f64,
+    /// Isentropic efficiency, -.
+    pub efficiency: f64,
+    /// Power delivered to the rotor before the mechanical efficiency, W.
+    pub power: f64,
+    /// Outlet temperature, K.
+    pub outlet_temperature: f64,
+    /// Expansion ratio pi_t = p_em / p_b.
+    pub expansion_ratio: f64,
+}
+
+/// psi(x) of (11), x = p_b/p_em in (0, 1), and x^((k-1)/k) as a by-product.
+#[inline]
+fn psi_subcritical(x: f64, k: f64) -> (f64, f64) {
+    let lx = x.ln();
+    let e1 = ((k - 1.0) / k * lx).exp();
+    let a = (2.0 / k * lx).exp();
+    let arg = (2.0 * k / (k - 1.0) * a * (1.0 - e1)).max(0.0);
+    (arg.sqrt(), e1)
+}
+
+/// Flow function psi (11), (12) of x = p_b/p_em, and x^((k-1)/k).
+pub fn flow_function(x: f64, k: f64) -> (f64, f64) {
+    let x_crit = (2.0 / (k + 1.0)).powf(k / (k - 1.0));
+    if x <= x_crit {
+        // Choked (12).
+        let psi_max = (2.0 / (k + 1.0)).powf(1.0 / (k - 1.0)) * (2.0 * k / (k + 1.0)).sqrt();
+        let e1 = ((k - 1.0) / k * x.max(1e-6).ln()).exp();
+        (psi_max, e1)
+    } else if x < 1.0 - LINEAR_BAND {
+        psi_subcritical(x, k)
+    } else {
+        let (psi_b, _) = psi_subcritical(1.0 - LINEAR_BAND, k);
+        let psi = (psi_b * (1.0 - x) / LINEAR_BAND).max(-psi_b);
+        // Isentropic temperature ratio, never above 1 (no work taken from back flow).
+        let e1 = ((k - 1.0) / k * x.min(1.0).ln()).exp();
+        (psi, e1)
+    }
+}
+
+/// The turbine with inlet `p_em`, `t_em`, gas constant `r`, cp and k of the exhaust, back
+/// pressure `p_b`, rotor speed `omega_tc`.
+pub fn turbine(
+    p_em: f64,
+    t_em: f64,
+    r: f64,
+    cp: f64,
+    k: f64,
+    p_b: f64,
+    omega_tc: f64,
+) -> TurbinePoint {
+    let x = p_b / p_em;
+    let (psi, e1_stage) = flow_function(x.sqrt(), k);
+    // x^((k-1)/k) of the whole expansion.
+    let e1 = e1_stage * e1_stage;
+    // (10)
+    let mass_flow = TURBINE_AREA * p_em * psi / (r * t_em).sqrt();
+    // Blade speed ratio u / c_s, c_s the isentropic spouting velocity.
+    let dh_s = cp * t_em * (1.0 - e1);
+    let c_s = (2.0 * dh_s).sqrt();
+    let u = omega_tc.max(0.0) * TURBINE_RADIUS;
+    let s = u / (c_s * TURBINE_BSR_OPT).max(1e-3);
+    let efficiency = if mass_flow > 0.0 {
+        (ETA_T_MAX * s * (2.0 - s)).clamp(0.0, ETA_T_MAX)
+    } else {
+        0.0
+    };
+    // (13) as power: m cp T eta (1 - pi_t^-(k-1)/k)
+    let power = mass_flow.max(0.0) * efficiency * dh_s;
+    TurbinePoint {
+        mass_flow,
+        efficiency,
+        power,
+        outlet_temperature: t_em * (1.0 - efficiency * (1.0 - e1)),
+        expansion_ratio: 1.0 / x,
+    }
+}
+
+/// Turbine torque (13), N·m, rotor speed floored.
+#[inline]
+pub fn torque(power: f64, omega_tc: f64) -> f64 {
+    power / omega_tc.max(TC_SPEED_FLOOR)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn flow_function_is_continuous_and_chokes() {
+        let k = 1.35;
+        let mut last = -1.0;
+        for i in 1..2000 {
+            let x = 1.0 - i as f64 * 0.0005;
+            let (psi, e1) = flow_function(x, k);
+            assert!(psi.is_finite() && e1 <= 1.0);
+            assert!(psi >= last - 1e-12, "psi falls at x {x}");
+            assert!(psi - last < 0.01 || last < 0.0, "jump at x {x}");
+            last = psi;
+        }
+        // Choked: independent of x below the critical ratio.
+        assert_eq!(flow_function(0.3, k).0, flow_function(0.2, k).0);
+        // Back flow for p_em < p_b, bounded.
+        assert!(flow_function(1.1, k).0 < 0.0);
+    }
+
+    #[test]
+    fn efficiency_peaks_at_optimum_blade_speed_ratio() {
+        let (p_em, t_em, r, cp, k, p_b) = (3.3e5, 660.0, 287.5, 1130.0, 1.345, 1.03e5);
+        let mut best = (0.0, 0.0);
+        for i in 0..3000 {
+            let w = i as f64;
+            let t = turbine(p_em, t_em, r, cp, k, p_b, w);
+            if t.efficiency > best.0 {
+                best = (t.efficiency, w);
+            }
+        }
+        assert!((best.0 - ETA_T_MAX).abs() < 1e-3);
+        // At the TC reference speed the turbine runs near its optimum.
+        let at_ref = turbine(p_em, t_em, r, cp, k, p_b, TC_SPEED_REF);
+        assert!(
+            at_ref.efficiency > ETA_T_MAX - 0.02,
+            "{}",
+            at_ref.efficiency
+        );
+        assert!(at_ref.outlet_temperature < t_em && at_ref.outlet_temperature > 450.0);
+    }
+
+    #[test]
+    fn degenerate_states_are_finite() {
+        for &(p_em, w) in &[(1.0e5, 0.0), (1.03e5, 100.0), (0.9e5, 0.0), (20e5, 3000.0)] {
+            let t = turbine(p_em, 700.0, 288.0, 1150.0, 1.34, 1.03e5, w);
+            assert!(
+                t.mass_flow.is_finite() && t.power.is_finite() && t.outlet_temperature.is_finite()
+            );
+            assert!(t.power >= 0.0);
+        }
+    }
+}
