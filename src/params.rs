@@ -152,10 +152,12 @@ pub const COOLER_EFFECTIVENESS: f64 = 0.9;
 pub const BLOWER_ON_BELOW: f64 = 0.55e5;
 /// Blower off above this scavenge gauge pressure, Pa.
 pub const BLOWER_OFF_ABOVE: f64 = 0.70e5;
-/// Two electric blowers: free-delivery flow, kg/s, and shut-off pressure rise, Pa (sized to
-/// give ~0.15-0.2 bar at the ~7 kg/s of 25 % load).
-pub const BLOWER_FLOW_MAX: f64 = 14.0;
-pub const BLOWER_SHUTOFF: f64 = 0.35e5;
+/// Two electric blowers: free-delivery flow, kg/s, and shut-off pressure rise, Pa. Sized so
+/// their rise at the switching point (~0.08 bar at 6 kg/s, with the turbocharger's response
+/// ~0.1 bar) stays inside the 0.15 bar hysteresis band: a larger blower would switch itself
+/// off and on again for ever.
+pub const BLOWER_FLOW_MAX: f64 = 10.0;
+pub const BLOWER_SHUTOFF: f64 = 0.2e5;
 /// Blower isentropic efficiency (outlet temperature).
 pub const BLOWER_EFF: f64 = 0.7;
 
@@ -215,8 +217,8 @@ impl Default for EngineParams {
             ambient_temperature: 298.15,
             ambient_pressure: 1.0e5,
             cooling_water_temperature: 298.15,
-            governor_gain: 6.0,
-            governor_integral_time: 2.0,
+            governor_gain: 15.0,
+            governor_integral_time: 3.0,
         }
     }
 }

@@ -1,0 +1,139 @@
+//! Transients of the whole engine: the paper's speed manoeuvre, load rejection, overload.
+
+use marine_diesel::params::{MCR_SPEED, MCR_TORQUE, OVERSPEED_TRIP, RACK_MAX};
+use marine_diesel::{Engine, EngineParams, Outputs};
+use std::f64::consts::PI;
+
+const RPM: f64 = PI / 30.0;
+
+fn finite(o: &Outputs) -> bool {
+    [
+        o.shaft_speed,
+        o.brake_power,
+        o.fuel_index_actual,
+        o.scavenge_pressure,
+        o.scavenge_temperature,
+        o.exhaust_receiver_pressure,
+        o.exhaust_receiver_temperature,
+        o.turbine_outlet_temperature,
+        o.turbocharger_speed,
+        o.excess_air_ratio,
+        o.sfoc,
+        o.bmep,
+        o.crank_angle,
+    ]
+    .iter()
+    .all(|v| v.is_finite())
+}
+
+/// The paper's Fig. 8: 105 rpm until 60 s, 83.3 rpm until 180 s, then 95.5 rpm, 300 s in all,
+/// governor on, propeller law, steps of 0.002 s as in the paper.
+#[test]
+fn paper_manoeuvre_settles_within_30_s() {
+    let mut e = Engine::new(EngineParams::default());
+    let dt = 0.002;
+    let steps = (300.0 / dt) as usize;
+    // (time of the step, setpoint)
+    let schedule = [(0.0, 105.0), (60.0, 83.3), (180.0, 95.5)];
+    let mut worst_after_30 = [0.0f64; 3];
+    let mut max_speed = 0.0f64;
+    for i in 0..steps {
+        let t = i as f64 * dt;
+        let k = schedule.iter().rposition(|&(ts, _)| t >= ts).unwrap();
+        let (t_step, n_set) = schedule[k];
+        e.inputs.speed_setpoint = n_set * RPM;
+        e.step(dt);
+        let o = *e.outputs();
+        assert!(finite(&o), "non-finite output at t = {t}: {o:?}");
+        assert!(o.fuel_index_actual >= 0.0 && o.fuel_index_actual <= RACK_MAX);
+        let n = o.shaft_speed / RPM;
+        max_speed = max_speed.max(n);
+        if t - t_step > 30.0 {
+            worst_after_30[k] = worst_after_30[k].max((n - n_set).abs());
+        }
+        if i % 5000 == 0 {
+            eprintln!(
+                "t {t:6.1} n {n:7.2} rack {:.3} p_sc {:.3} bar TC {:.0} rpm lambda {:.2} blower {}",
+                o.fuel_index_actual,
+                o.scavenge_pressure / 1e5,
+                o.turbocharger_speed / RPM,
+                o.excess_air_ratio,
+                o.blower_on
+            );
+        }
+    }
+    eprintln!("worst speed error 30 s after each step: {worst_after_30:?} rpm, max {max_speed:.2}");
+    for w in worst_after_30 {
+        assert!(w < 0.5, "speed error {w} rpm 30 s after a step");
+    }
+    assert!(max_speed < 107.0);
+}
+
+/// Load rejection at MCR: propeller law off, the load is an external torque that drops to
+/// zero. The governor must catch the engine below the 107 % overspeed trip.
+#[test]
+fn load_rejection_is_caught_below_overspeed() {
+    let params = EngineParams {
+        propeller_law_load: false,
+        ..EngineParams::default()
+    };
+    let mut e = Engine::new(params);
+    e.inputs.load_torque = MCR_TORQUE;
+    e.settle_at(MCR_SPEED);
+    // Hold a few seconds, then reject.
+    e.step(5.0);
+    assert!((e.outputs().shaft_speed - MCR_SPEED).abs() < 0.01 * MCR_SPEED);
+    assert!((e.outputs().brake_power - 12.24e6).abs() < 0.02 * 12.24e6);
+    e.inputs.load_torque = 0.0;
+    let mut peak = 0.0f64;
+    let mut tripped = false;
+    for _ in 0..(60.0 / 0.01) as usize {
+        e.step(0.01);
+        let o = e.outputs();
+        assert!(finite(o));
+        peak = peak.max(o.shaft_speed);
+        tripped |= o.overspeed_trip;
+    }
+    eprintln!("load rejection: peak {:.2} rpm", peak / RPM);
+    assert!(peak < OVERSPEED_TRIP, "peak {} rpm", peak / RPM);
+    assert!(!tripped);
+    let n = e.outputs().shaft_speed;
+    assert!(
+        (n - MCR_SPEED).abs() < 0.5 * RPM,
+        "settles back: {} rpm",
+        n / RPM
+    );
+}
+
+/// A load the engine cannot carry: it slows down and stops, stays stopped, never goes
+/// negative, never NaN.
+#[test]
+fn overload_stops_the_engine_cleanly() {
+    let mut e = Engine::new(EngineParams::default());
+    // Propeller law plus as much again: twice the MCR torque at 105 rpm, above the torque limit.
+    e.inputs.load_torque = MCR_TORQUE;
+    let mut stopped_at = None;
+    for i in 0..(120.0 / 0.05) as usize {
+        e.step(0.05);
+        let o = e.outputs();
+        assert!(finite(o), "{o:?}");
+        assert!(o.shaft_speed >= 0.0);
+        if o.shaft_speed == 0.0 && stopped_at.is_none() {
+            stopped_at = Some(i as f64 * 0.05);
+        }
+        if stopped_at.is_some() {
+            assert_eq!(o.shaft_speed, 0.0, "restarted");
+        }
+    }
+    let t = stopped_at.expect("engine did not stop");
+    eprintln!("overload: stopped after {t:.1} s");
+    assert!(t < 60.0);
+    // Huge and absurd inputs stay defined too.
+    e.inputs.load_torque = 1e300;
+    e.inputs.fuel_index = 5.0;
+    e.step(100.0);
+    assert!(finite(e.outputs()) && e.outputs().shaft_speed == 0.0);
+    e.inputs.load_torque = -1e300;
+    e.step(100.0);
+    assert!(finite(e.outputs()));
+}
