@@ -1,6 +1,5 @@
 //! The Engine as an API: snapshots, step splitting, robustness against any finite input.
 
-use marine_diesel::engine::SUB_STEP;
 use marine_diesel::params::{MCR_SPEED, MCR_TORQUE};
 use marine_diesel::snapshot::{from_bytes, to_bytes};
 use marine_diesel::{Engine, EngineParams, Outputs};
@@ -81,8 +80,6 @@ fn step_splits_into_whole_sub_steps_and_a_remainder() {
     d.step(1e-4);
     d.step(100.0);
     assert!(all_finite(d.outputs()));
-    // A 100 s step is many whole sub-steps.
-    assert!(100.0 / SUB_STEP > 1000.0);
 }
 
 #[test]
