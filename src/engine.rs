@@ -1,13 +1,19 @@
 //! The whole engine: the mean value model advanced in time (the crank-angle cylinders will be
 //! sub-stepped inside the same loop).
 //!
-//! Integration: classical fourth-order Runge-Kutta at a fixed sub-step `SUB_STEP`. The fastest
-//! eigenvalues of the MVEM (exhaust receiver emptying through the turbine, ~ -5 to -25 1/s at
-//! low load) stay far inside RK4's stability region (|lambda h| < 2.78) at 10 ms, and RK4's
-//! error there is far below the model's; a larger step would cut the cost further but leave too
-//! little margin near the turbine's linearised low-pressure band. `step(dt)` takes whole
-//! sub-steps plus one shorter remainder. Discrete states (blower hysteresis, overspeed trip)
-//! switch between sub-steps, never inside one, so a sub-step's derivative is a smooth function.
+//! Integration: classical fourth-order Runge-Kutta at a fixed sub-step `SUB_STEP` = 50 ms.
+//! Why RK4 at 50 ms: the MVEM is not stiff once the turbine's flow function is linearised near
+//! pi_t = 1 (turbine.rs). Its fastest eigenvalues are the exhaust receiver emptying through the
+//! turbine (about -5 1/s at MCR, up to ~-20 1/s at dead slow) and the closed governor loop
+//! (about -11 1/s with K_p = 15), so |lambda h| <= ~1 against RK4's stability limit of 2.78.
+//! Against a 10x finer step the error of a hard manoeuvre is < 0.01 rpm, < 30 Pa, < 0.05 K
+//! (test `sub_step_is_accurate`), far below the model's own error, and the derivative (about
+//! ten transcendental calls, no allocation) costs ~0.2 us, i.e. > 50 000 x real time on one
+//! core. A shorter `dt` than the sub-step is taken as one RK4 step of that length; a longer
+//! one as whole sub-steps plus one shorter remainder. Discrete states (blower hysteresis,
+//! overspeed trip) switch between sub-steps, never inside one, so the derivative within a
+//! sub-step is a continuous function. The crank-angle cylinders are meant to be sub-stepped
+//! inside `sub_step` (in crank angle, with the MVEM state frozen over the sub-step).
 
 use crate::params::*;
 use crate::snapshot::{Slots, Snapshot};
@@ -16,7 +22,7 @@ use crate::{propeller, receiver, shaft, turbine, turbocharger};
 use std::f64::consts::PI;
 
 /// Fixed internal sub-step, s.
-pub const SUB_STEP: f64 = 0.01;
+pub const SUB_STEP: f64 = 0.05;
 
 /// What the user drives: SI units.
 #[derive(Debug, Clone, Copy, PartialEq)]

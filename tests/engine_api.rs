@@ -1,5 +1,6 @@
 //! The Engine as an API: snapshots, step splitting, robustness against any finite input.
 
+use marine_diesel::engine::SUB_STEP;
 use marine_diesel::params::{MCR_SPEED, MCR_TORQUE};
 use marine_diesel::snapshot::{from_bytes, to_bytes};
 use marine_diesel::{Engine, EngineParams, Outputs};
@@ -60,8 +61,9 @@ fn step_splits_into_whole_sub_steps_and_a_remainder() {
     a.inputs.speed_setpoint = 95.0 * RPM;
     b.inputs.speed_setpoint = 95.0 * RPM;
     a.step(10.0);
-    for _ in 0..1000 {
-        b.step(0.01);
+    let n = (10.0 / SUB_STEP).round() as usize;
+    for _ in 0..n {
+        b.step(10.0 / n as f64);
     }
     // Same sub-steps up to rounding of the split: equal to ~1e-9.
     let (oa, ob) = (a.outputs(), b.outputs());
@@ -80,6 +82,52 @@ fn step_splits_into_whole_sub_steps_and_a_remainder() {
     d.step(1e-4);
     d.step(100.0);
     assert!(all_finite(d.outputs()));
+}
+
+/// The sub-step is accurate: a manoeuvre at the internal sub-step matches one integrated at a
+/// 10x finer step (steps shorter than SUB_STEP are single RK4 steps of that length).
+#[test]
+fn sub_step_is_accurate() {
+    let run = |dt: f64| {
+        let mut e = Engine::new(EngineParams::default());
+        let mut trace = Vec::new();
+        let n = (40.0 / dt).round() as usize;
+        let every = (0.5 / dt).round() as usize;
+        for i in 0..n {
+            // Mid-step time: both runs switch at exactly the same step boundary.
+            let t = (i as f64 + 0.5) * dt;
+            e.inputs.speed_setpoint = if t < 2.0 { 105.0 } else { 70.0 } * RPM;
+            if t > 25.0 {
+                e.inputs.speed_setpoint = 100.0 * RPM;
+            }
+            e.step(dt);
+            if (i + 1) % every == 0 {
+                let o = *e.outputs();
+                trace.push((
+                    o.shaft_speed,
+                    o.scavenge_pressure,
+                    o.exhaust_receiver_temperature,
+                ));
+            }
+        }
+        trace
+    };
+    let coarse = run(SUB_STEP);
+    let fine = run(SUB_STEP / 10.0);
+    let mut worst = (0.0f64, 0.0f64, 0.0f64);
+    for (c, f) in coarse.iter().zip(&fine) {
+        worst.0 = worst.0.max((c.0 - f.0).abs() / RPM);
+        worst.1 = worst.1.max((c.1 - f.1).abs());
+        worst.2 = worst.2.max((c.2 - f.2).abs());
+    }
+    eprintln!(
+        "sub-step {SUB_STEP} s vs 10x finer: {:.4} rpm, {:.1} Pa, {:.3} K",
+        worst.0, worst.1, worst.2
+    );
+    assert!(
+        worst.0 < 0.05 && worst.1 < 500.0 && worst.2 < 1.0,
+        "{worst:?}"
+    );
 }
 
 #[test]
@@ -210,4 +258,46 @@ fn mean_value_mode_is_fast() {
     );
     // Loose bound (shared CI machines, any build profile): faster than 2000 x real time.
     assert!(wall < 0.3, "{wall}");
+}
+
+/// Dead slow and idle (no propeller): the sub-step stays stable where the turbine's expansion
+/// ratio is near 1 and the exhaust receiver is stiffest; nothing oscillates.
+#[test]
+fn dead_slow_and_idle_are_stable() {
+    for (n, prop) in [(25.0, true), (35.0, true), (30.0, false), (105.0, false)] {
+        let params = EngineParams {
+            initial_speed: n * RPM,
+            propeller_law_load: prop,
+            ..EngineParams::default()
+        };
+        let mut e = Engine::new(params);
+        // Knock it: a load pulse, then watch the last 30 s.
+        e.inputs.load_torque = 0.05 * MCR_TORQUE;
+        e.step(1.0);
+        e.inputs.load_torque = 0.0;
+        e.step(60.0);
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        let (mut plo, mut phi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for _ in 0..300 {
+            e.step(0.1);
+            let o = e.outputs();
+            assert!(all_finite(o));
+            lo = lo.min(o.shaft_speed);
+            hi = hi.max(o.shaft_speed);
+            plo = plo.min(o.exhaust_receiver_pressure);
+            phi = phi.max(o.exhaust_receiver_pressure);
+        }
+        eprintln!(
+            "{n} rpm prop {prop}: speed band {:.4} rpm, p_em band {:.1} Pa, p_em {:.3} bar, rack {:.3}",
+            (hi - lo) / RPM,
+            phi - plo,
+            e.outputs().exhaust_receiver_pressure / 1e5,
+            e.outputs().fuel_index_actual
+        );
+        assert!(
+            (hi - lo) / RPM < 0.05 && phi - plo < 100.0,
+            "{n} rpm oscillates"
+        );
+        assert!((e.outputs().shaft_speed / RPM - n).abs() < 0.1);
+    }
 }
