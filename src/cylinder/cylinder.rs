@@ -1,0 +1,745 @@
+//! One cylinder: single-zone mass and energy balance in crank angle, MODEL.md (34)-(35), with
+//! ports, exhaust valve, double Wiebe combustion, Woschni wall heat and the crank forces.
+//!
+//! State: mass m, temperature T and burnt-gas mass m_b (stoichiometric products; the rest is
+//! air). Energy in the temperature form
+//!   m cv dT = dQ_f - dQ_w - p dV + sum_k (h_k - u) dm_k - u dm_f - m (du/dx) dx,
+//! p V = m R T. Integrated with Heun's method (explicit RK2) on a fixed crank-angle step; the
+//! flows, work, heats and torque are integrated with the same weights, so the mass and energy
+//! bookkeeping seen by the mean value model matches the state exactly.
+//!
+//! Crank angle: the cylinder's own angle phi runs over one cycle from BDC (pi) to the next BDC
+//! (3 pi); TDC of firing is at 2 pi. A cycle's results are complete at each BDC.
+
+use super::boundary::Boundary;
+use super::cycle::CycleResult;
+use super::forces::torque;
+use super::gas_exchange::{orifice, port_cda, valve_cda};
+use super::gas_props::{enthalpy, props, R_GAS};
+use super::heat_transfer::{gas_velocity, woschni};
+use super::injection::{ignition_delay, start_of_injection};
+use super::kinematics::Geometry;
+use super::params::CylinderParams;
+use super::wiebe::DoubleWiebe;
+use crate::snapshot::{Slots, Snapshot};
+use std::f64::consts::PI;
+
+const TWO_PI: f64 = 2.0 * PI;
+const NY: usize = 14;
+// state
+const M: usize = 0;
+const T: usize = 1;
+const MB: usize = 2;
+// accumulators (integrated, not fed back)
+const A_MSC: usize = 3; // mass in through the ports (net)
+const A_HSC: usize = 4; // enthalpy in through the ports (net)
+const A_MEX: usize = 5; // mass out through the valve (net)
+const A_HEX: usize = 6; // enthalpy out through the valve (net)
+const A_MBEX: usize = 7; // burnt gas out through the valve (net)
+const A_MEXP: usize = 8; // mass out through the valve (outflow only)
+const A_TEX: usize = 9; // integral of T dm over the outflow
+const A_W: usize = 10; // p dV
+const A_QW: usize = 11; // wall heat
+const A_QF: usize = 12; // heat release
+const A_TQ: usize = 13; // torque integral over phi
+const NACC: usize = NY - 3;
+
+/// What one `advance` moved across the cylinder's boundaries, totals over the advance.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct InstantFlows {
+    /// Crank angle advanced, rad, and the time it took at the boundary speed, s.
+    pub dphi: f64,
+    pub dt: f64,
+    /// Net mass in through the scavenge ports, kg (negative: backflow into the receiver).
+    pub scav_mass_in: f64,
+    /// Net enthalpy in through the ports, J (sensible, referred to 298.15 K).
+    pub scav_enthalpy_in: f64,
+    /// Net mass out through the exhaust valve, kg (negative: backflow from the receiver).
+    pub exh_mass_out: f64,
+    /// Net enthalpy out through the valve, J (sensible, referred to 298.15 K).
+    pub exh_enthalpy_out: f64,
+    /// Gas that left through the valve (outflow only), kg, and its mass-averaged temperature, K.
+    pub exh_outflow: f64,
+    pub exh_temperature: f64,
+    /// Mean torque F_T R over the advance, N m.
+    pub torque: f64,
+    /// Indicated work p dV, J.
+    pub work: f64,
+    /// Fuel burnt, kg.
+    pub fuel_mass: f64,
+}
+
+impl InstantFlows {
+    /// Mean scavenge port mass flow into the cylinder over the advance, kg/s.
+    pub fn scav_mass_flow(&self) -> f64 {
+        if self.dt > 0.0 {
+            self.scav_mass_in / self.dt
+        } else {
+            0.0
+        }
+    }
+    /// Mean exhaust valve mass flow out of the cylinder over the advance, kg/s.
+    pub fn exh_mass_flow(&self) -> f64 {
+        if self.dt > 0.0 {
+            self.exh_mass_out / self.dt
+        } else {
+            0.0
+        }
+    }
+}
+
+/// What is latched or recorded within the running cycle.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct CycleRecord {
+    injected: bool,
+    fuel: f64,
+    wiebe: DoubleWiebe,
+    soi: f64,
+    ignition_delay: f64,
+    evc_done: bool,
+    evo_done: bool,
+    trapped_mass: f64,
+    trapped_pressure: f64,
+    trapped_temperature: f64,
+    trapped_burnt: f64,
+    /// Reference state of Woschni's motored pressure (at EVC).
+    p_ref: f64,
+    v_ref: f64,
+    t_ref: f64,
+    /// Burnt fraction at exhaust valve opening (the old charge's composition).
+    x_evo: f64,
+    p_max: f64,
+    phi_p_max: f64,
+    p_before_max: f64,
+    p_after_max: f64,
+    t_max: f64,
+    p_tdc: f64,
+    p_c1: f64,
+    v_c1: f64,
+    p_c2: f64,
+    v_c2: f64,
+    c1_done: bool,
+    c2_done: bool,
+    start_mass: f64,
+    start_energy: f64,
+    acc: [f64; NACC],
+}
+
+impl Snapshot for CycleRecord {
+    fn visit(&mut self, s: &mut dyn Slots) {
+        self.injected.visit(s);
+        self.fuel.visit(s);
+        let w = &mut self.wiebe;
+        for v in [
+            &mut w.theta_z,
+            &mut w.tau,
+            &mut w.m1,
+            &mut w.phi_zd,
+            &mut w.m2,
+            &mut w.qd,
+        ] {
+            v.visit(s);
+        }
+        self.soi.visit(s);
+        self.ignition_delay.visit(s);
+        self.evc_done.visit(s);
+        self.evo_done.visit(s);
+        for v in [
+            &mut self.trapped_mass,
+            &mut self.trapped_pressure,
+            &mut self.trapped_temperature,
+            &mut self.trapped_burnt,
+            &mut self.p_ref,
+            &mut self.v_ref,
+            &mut self.t_ref,
+            &mut self.x_evo,
+            &mut self.p_max,
+            &mut self.phi_p_max,
+            &mut self.p_before_max,
+            &mut self.p_after_max,
+            &mut self.t_max,
+            &mut self.p_tdc,
+            &mut self.p_c1,
+            &mut self.v_c1,
+            &mut self.p_c2,
+            &mut self.v_c2,
+        ] {
+            v.visit(s);
+        }
+        self.c1_done.visit(s);
+        self.c2_done.visit(s);
+        self.start_mass.visit(s);
+        self.start_energy.visit(s);
+        self.acc.visit(s);
+    }
+}
+
+/// Per-advance constants derived from the boundary.
+struct Ctx {
+    omega: f64,
+    omega_true: f64,
+    piston_speed: f64,
+    p_scav: f64,
+    t_scav: f64,
+    k_scav: f64,
+    h_scav: f64,
+    p_exh: f64,
+    t_exh: f64,
+    k_exh: f64,
+    h_exh: f64,
+    x_exh: f64,
+}
+
+/// One cylinder of the engine.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Cylinder {
+    pub params: CylinderParams,
+    geom: Geometry,
+    /// Crank angle of this cylinder's firing TDC after cylinder 1's, rad.
+    phase: f64,
+    /// Own crank angle, rad, in [pi, 3 pi).
+    phi: f64,
+    y: [f64; 3],
+    /// Burnt fraction of the exhaust receiver gas (backflow), from this cylinder's outflow.
+    x_exh: f64,
+    rec: CycleRecord,
+    last: CycleResult,
+    cycles: u64,
+    /// The cycle under way began mid-cycle (after a reset away from BDC).
+    first_partial: bool,
+    /// Size of the last integration step, rad.
+    last_step: f64,
+}
+
+/// Bring an angle into the cycle window [pi, 3 pi).
+fn cycle_angle(a: f64) -> f64 {
+    (a - PI).rem_euclid(TWO_PI) + PI
+}
+
+impl Cylinder {
+    /// A cylinder whose firing TDC comes `phase` rad of crank angle after cylinder 1's, placed
+    /// at crank angle 0 (cylinder 1 at TDC) with a motored charge of MCR scavenge air.
+    pub fn new(params: CylinderParams, phase: f64) -> Cylinder {
+        let geom = Geometry::new(&params);
+        let mut c = Cylinder {
+            params,
+            geom,
+            phase,
+            phi: PI,
+            y: [0.0; 3],
+            x_exh: 0.5,
+            rec: CycleRecord::default(),
+            last: CycleResult::default(),
+            cycles: 0,
+            first_partial: true,
+            last_step: 0.0,
+        };
+        c.reset(&super::boundary::representative_boundary(1.0), 0.0);
+        c
+    }
+
+    /// Restart at crank angle `crank` (cylinder 1's angle, rad) with a motored charge of
+    /// scavenge air: p and T polytropic from the scavenge state at BDC. The cycle under way is
+    /// not counted (no fuel until the next injection).
+    pub fn reset(&mut self, b: &Boundary, crank: f64) {
+        self.phi = cycle_angle(crank - self.phase);
+        let k = self.geom.at(self.phi);
+        let ratio = self.geom.v_bdc() / k.volume;
+        let p0 = b.p_scav.max(1e4);
+        let t0 = b.t_scav.clamp(200.0, 500.0) + 15.0;
+        let temp = t0 * ratio.powf(0.35);
+        let p = p0 * ratio.powf(1.35);
+        let m = p * k.volume / (R_GAS * temp);
+        self.y = [m, temp, 0.0];
+        self.x_exh = 0.5;
+        self.rec = CycleRecord::default();
+        // past the injection point: this cycle runs without fuel
+        self.rec.injected = self.phi >= TWO_PI + start_of_injection(&self.params, b.fuel_index);
+        self.rec.evc_done = self.phi >= self.params.evc;
+        self.rec.p_ref = p0;
+        self.rec.v_ref = self.geom.v_bdc();
+        self.rec.t_ref = t0;
+        self.rec.x_evo = 0.0;
+        self.start_cycle_record();
+        self.last = CycleResult::default();
+        self.cycles = 0;
+        self.first_partial = self.phi > PI + 1e-9;
+    }
+
+    fn start_cycle_record(&mut self) {
+        let m = self.y[M];
+        let x = (self.y[MB] / m).clamp(0.0, 1.0);
+        self.rec.start_mass = m;
+        self.rec.start_energy = m * props(self.y[T], x).u;
+        self.rec.acc = [0.0; NACC];
+        self.rec.p_max = 0.0;
+        self.rec.t_max = 0.0;
+        self.rec.c1_done = false;
+        self.rec.c2_done = false;
+    }
+
+    /// Cylinder pressure, Pa.
+    pub fn pressure(&self) -> f64 {
+        self.y[M] * R_GAS * self.y[T] / self.geom.at(self.phi).volume
+    }
+    /// Mean gas temperature, K.
+    pub fn temperature(&self) -> f64 {
+        self.y[T]
+    }
+    /// Gas mass, kg.
+    pub fn mass(&self) -> f64 {
+        self.y[M]
+    }
+    /// Burnt-gas mass fraction of the charge.
+    pub fn burnt_fraction(&self) -> f64 {
+        (self.y[MB] / self.y[M]).clamp(0.0, 1.0)
+    }
+    /// Cylinder volume, m^3.
+    pub fn volume(&self) -> f64 {
+        self.geom.at(self.phi).volume
+    }
+    /// Own crank angle, rad from firing TDC, in [0, 2 pi).
+    pub fn crank_angle(&self) -> f64 {
+        self.phi.rem_euclid(TWO_PI)
+    }
+    /// Phase of this cylinder's TDC after cylinder 1's, rad.
+    pub fn phase(&self) -> f64 {
+        self.phase
+    }
+    /// Geometry (kinematics) of this cylinder.
+    pub fn geometry(&self) -> &Geometry {
+        &self.geom
+    }
+    /// Results of the last complete cycle.
+    pub fn last_cycle(&self) -> &CycleResult {
+        &self.last
+    }
+    /// Number of complete cycles since construction or reset.
+    pub fn cycles(&self) -> u64 {
+        self.cycles
+    }
+
+    fn context(&self, b: &Boundary) -> Ctx {
+        let omega_true = if b.speed.is_finite() {
+            b.speed.max(0.0)
+        } else {
+            0.0
+        };
+        let omega = omega_true.max(0.5);
+        let t_scav = b.t_scav.clamp(200.0, 1000.0);
+        let t_exh = b.t_exh.clamp(200.0, 2000.0);
+        let ps = props(t_scav, 0.0);
+        let pe = props(t_exh, self.x_exh);
+        Ctx {
+            omega,
+            omega_true,
+            piston_speed: self.params.stroke * omega / PI,
+            p_scav: b.p_scav.max(1e3),
+            t_scav,
+            k_scav: ps.kappa,
+            h_scav: ps.h(t_scav),
+            p_exh: b.p_exh.max(1e3),
+            t_exh,
+            k_exh: pe.kappa,
+            h_exh: pe.h(t_exh),
+            x_exh: self.x_exh,
+        }
+    }
+
+    /// Right-hand side: derivatives per rad of crank angle.
+    #[inline]
+    fn rhs(&self, phi: f64, y: &[f64; NY], c: &Ctx) -> [f64; NY] {
+        let p = &self.params;
+        let g = &self.geom;
+        let kin = g.at(phi);
+        let m = y[M].max(1e-6);
+        let temp = y[T].clamp(150.0, 4000.0);
+        let x = (y[MB] / m).clamp(0.0, 1.0);
+        let pr = props(temp, x);
+        let pres = m * R_GAS * temp / kin.volume;
+        let h_cyl = pr.h(temp);
+        let inv_omega = 1.0 / c.omega;
+
+        // combustion (36)-(39), limited by the air left in the charge
+        let mut dmf = 0.0;
+        if self.rec.injected && self.rec.fuel > 0.0 && phi > self.rec.wiebe.theta_z {
+            let air = 1.0 - x;
+            let o2 = (air / 0.02).min(1.0);
+            dmf = self.rec.fuel * self.rec.wiebe.rate(phi) * o2;
+        }
+        let dqf = p.lower_heating_value * p.combustion_efficiency * dmf;
+
+        // scavenge ports: positive into the cylinder
+        let cda_p = port_cda(p, g, kin.x);
+        let (mut dm_p, mut h_p, mut x_p) = (0.0, 0.0, 0.0);
+        if cda_p > 0.0 {
+            dm_p = orifice(cda_p, c.p_scav, c.t_scav, pres, temp, c.k_scav, pr.kappa) * inv_omega;
+            if dm_p >= 0.0 {
+                h_p = c.h_scav;
+            } else {
+                h_p = h_cyl;
+                x_p = x;
+            }
+        }
+        // exhaust valve: positive into the cylinder (backflow)
+        let cda_v = valve_cda(p, phi);
+        let (mut dm_v, mut h_v, mut x_v, mut t_out) = (0.0, 0.0, 0.0, temp);
+        if cda_v > 0.0 {
+            dm_v = -orifice(cda_v, pres, temp, c.p_exh, c.t_exh, pr.kappa, c.k_exh) * inv_omega;
+            if dm_v >= 0.0 {
+                h_v = c.h_exh;
+                x_v = c.x_exh;
+            } else {
+                let (xo, to) = self.outflow_state(x, temp, c.t_scav);
+                x_v = xo;
+                h_v = enthalpy(to, xo);
+                t_out = to;
+            }
+        }
+
+        // wall heat, Woschni; area: cover + piston crown + wetted liner
+        let gas_exchange = cda_p > 0.0 || cda_v > 0.0;
+        let mut comb_term = 0.0;
+        if self.rec.injected && phi > self.rec.wiebe.theta_z && !gas_exchange {
+            let p_mot =
+                self.rec.p_ref * (p.motored_exponent * (self.rec.v_ref / kin.volume).ln()).exp();
+            comb_term = g.swept_volume * self.rec.t_ref / (self.rec.p_ref * self.rec.v_ref)
+                * (pres - p_mot);
+        }
+        let w = gas_velocity(c.piston_speed, gas_exchange, comb_term);
+        let area = 2.0 * g.piston_area + PI * p.bore * (kin.x + g.clearance_volume / g.piston_area);
+        let hw = p.woschni_scale * woschni(p.bore, pres, temp, w);
+        let dqw = hw * area * (temp - p.wall_temperature) * inv_omega;
+
+        let dm = dm_p + dm_v + dmf;
+        let dmb = x_p * dm_p + x_v * dm_v + (1.0 + p.stoich_air_fuel) * dmf;
+        let dx = (dmb - x * dm) / m;
+        let pdv = pres * kin.dvolume;
+        let rhs_e = dqf - dqw - pdv + (h_p - pr.u) * dm_p + (h_v - pr.u) * dm_v
+            - pr.u * dmf
+            - m * pr.du_dx * dx;
+        let dtemp = rhs_e / (m * pr.cv);
+        let tq = torque(
+            g,
+            kin.dx,
+            kin.ddx,
+            pres,
+            c.p_scav,
+            c.omega_true,
+            p.reciprocating_mass,
+        );
+
+        let out = (-dm_v).max(0.0);
+        let mut d = [0.0; NY];
+        d[M] = dm;
+        d[T] = dtemp;
+        d[MB] = dmb;
+        d[A_MSC] = dm_p;
+        d[A_HSC] = h_p * dm_p;
+        d[A_MEX] = -dm_v;
+        d[A_HEX] = -h_v * dm_v;
+        d[A_MBEX] = -x_v * dm_v;
+        d[A_MEXP] = out;
+        d[A_TEX] = t_out * out;
+        d[A_W] = pdv;
+        d[A_QW] = dqw;
+        d[A_QF] = dqf;
+        d[A_TQ] = tq;
+        d
+    }
+
+    /// Burnt fraction and temperature of the gas leaving through the valve. Uniflow scavenging
+    /// pushes the old charge out ahead of the fresh air: with z the old-charge share of the
+    /// cylinder gas (burnt fraction over its value at EVO), the old-charge share of the outflow
+    /// is f = 1 - (1 - z)^n (n = 1: perfect mixing). The fresh air is taken to stay near the
+    /// scavenge temperature, so the outflow is hotter than the mean: T_out = T_s + f/z (T - T_s).
+    /// f/z stays below n, which keeps the explicit integration stable as z goes to 0.
+    #[inline]
+    fn outflow_state(&self, x: f64, temp: f64, t_scav: f64) -> (f64, f64) {
+        let xe = self.rec.x_evo;
+        let n = self.params.scavenge_displacement.max(1.0);
+        if xe < 1e-6 || n <= 1.0 {
+            return (x, temp);
+        }
+        let z = (x / xe).clamp(0.0, 1.0);
+        let f = 1.0 - (n * (1.0 - z).max(1e-12).ln()).exp();
+        let ratio = if z > 1e-6 { f / z } else { n };
+        let x_out = (xe * f).min(1.0).max(x);
+        let t_out = (t_scav + ratio * (temp - t_scav)).clamp(150.0, 4000.0);
+        (x_out, t_out)
+    }
+
+    /// Latch injection: fuel, VIT timing, ignition delay and the Wiebe law of this cycle.
+    fn inject(&mut self, b: &Boundary, c: &Ctx, p_soi: f64, t_soi: f64) {
+        let p = &self.params;
+        let soi = start_of_injection(p, b.fuel_index);
+        let fuel = if b.fuel_per_cycle.is_finite() {
+            b.fuel_per_cycle.max(0.0)
+        } else {
+            0.0
+        };
+        let id = ignition_delay(p, p_soi, t_soi, c.piston_speed);
+        let ratio = (fuel / p.fuel_ref).max(0.05);
+        self.rec.injected = true;
+        self.rec.fuel = fuel;
+        self.rec.soi = soi;
+        self.rec.ignition_delay = id;
+        self.rec.wiebe = DoubleWiebe {
+            theta_z: TWO_PI + soi + id,
+            tau: p.wiebe_tau,
+            m1: p.wiebe_m1,
+            phi_zd: p.wiebe_phi_zd * ratio.powf(p.phi_zd_fuel_exponent),
+            m2: p.wiebe_m2,
+            qd: p.wiebe_qd,
+        };
+    }
+
+    /// Advance by `dphi` rad of crank angle at the boundary `b`, in equal steps no larger than
+    /// `params.max_step` (a step is split where a cycle ends). Returns what crossed the walls.
+    pub fn advance(&mut self, dphi: f64, b: &Boundary) -> InstantFlows {
+        let mut fl = InstantFlows::default();
+        if !(dphi.is_finite() && dphi > 0.0) {
+            return fl;
+        }
+        let c = self.context(b);
+        let n = (dphi / self.params.max_step.max(1e-4)).ceil().max(1.0);
+        let h0 = dphi / n;
+        let mut acc = [0.0; NACC];
+        let mut left = dphi;
+        while left > 1e-12 {
+            let h = h0.min(left).min(3.0 * PI - self.phi).max(1e-12);
+            self.step(h, b, &c, &mut acc);
+            left -= h;
+            if self.phi >= 3.0 * PI - 1e-9 {
+                self.finish_cycle();
+            }
+        }
+        fl.dphi = dphi;
+        fl.dt = dphi / c.omega;
+        fl.scav_mass_in = acc[A_MSC - 3];
+        fl.scav_enthalpy_in = acc[A_HSC - 3];
+        fl.exh_mass_out = acc[A_MEX - 3];
+        fl.exh_enthalpy_out = acc[A_HEX - 3];
+        fl.exh_outflow = acc[A_MEXP - 3];
+        fl.exh_temperature = if fl.exh_outflow > 1e-12 {
+            acc[A_TEX - 3] / fl.exh_outflow
+        } else {
+            self.y[T]
+        };
+        fl.torque = acc[A_TQ - 3] / dphi;
+        fl.work = acc[A_W - 3];
+        fl.fuel_mass =
+            acc[A_QF - 3] / (self.params.lower_heating_value * self.params.combustion_efficiency);
+        fl
+    }
+
+    /// One Heun (RK2) step of `h` rad, with the events of the cycle recorded at its end.
+    fn step(&mut self, h: f64, b: &Boundary, c: &Ctx, acc: &mut [f64; NACC]) {
+        let phi0 = self.phi;
+        let p0 = self.pressure();
+        let t0 = self.y[T];
+        let mut y0 = [0.0; NY];
+        y0[..3].copy_from_slice(&self.y);
+        let k1 = self.rhs(phi0, &y0, c);
+        let mut y1 = y0;
+        for i in 0..NY {
+            y1[i] += h * k1[i];
+        }
+        y1[M] = y1[M].max(1e-6);
+        y1[MB] = y1[MB].clamp(0.0, y1[M]);
+        let k2 = self.rhs(phi0 + h, &y1, c);
+        for i in 0..3 {
+            self.y[i] += 0.5 * h * (k1[i] + k2[i]);
+        }
+        self.y[M] = self.y[M].max(1e-6);
+        self.y[T] = self.y[T].clamp(150.0, 4000.0);
+        self.y[MB] = self.y[MB].clamp(0.0, self.y[M]);
+        for i in 0..NACC {
+            let d = 0.5 * h * (k1[i + 3] + k2[i + 3]);
+            acc[i] += d;
+            self.rec.acc[i] += d;
+        }
+        self.phi = phi0 + h;
+        // injection starts within this step: latch it with p, T interpolated to the start
+        let soi_phi = TWO_PI + start_of_injection(&self.params, b.fuel_index);
+        if !self.rec.injected && self.phi >= soi_phi {
+            let s = ((soi_phi - phi0) / h).clamp(0.0, 1.0);
+            let p_soi = p0 + s * (self.pressure() - p0);
+            let t_soi = t0 + s * (self.y[T] - t0);
+            self.inject(b, c, p_soi, t_soi);
+        }
+        self.last_step = h;
+        self.record_events(phi0, p0);
+    }
+
+    /// Latch the events crossed in the step (phi0, self.phi].
+    fn record_events(&mut self, phi0: f64, p0: f64) {
+        let phi1 = self.phi;
+        let p1 = self.pressure();
+        let lerp = |e: f64| p0 + (p1 - p0) * (e - phi0) / (phi1 - phi0);
+        let within = |e: f64| e > phi0 && e <= phi1;
+        let r = &mut self.rec;
+        if !r.evc_done && phi1 >= self.params.evc {
+            r.evc_done = true;
+            r.trapped_mass = self.y[M];
+            r.trapped_pressure = p1;
+            r.trapped_temperature = self.y[T];
+            r.trapped_burnt = self.y[MB];
+            r.p_ref = p1;
+            r.v_ref = self.geom.at(phi1).volume;
+            r.t_ref = self.y[T];
+        }
+        if !r.evo_done && phi1 >= TWO_PI + self.params.evo {
+            r.evo_done = true;
+            r.x_evo = (self.y[MB] / self.y[M]).clamp(0.0, 1.0);
+        }
+        if within(TWO_PI) {
+            r.p_tdc = lerp(TWO_PI);
+        }
+        if r.injected {
+            let e2 = r.wiebe.theta_z;
+            let e1 = e2 - 10f64.to_radians();
+            if !r.c1_done && phi1 >= e1 {
+                r.c1_done = true;
+                let e = e1.max(phi0);
+                r.p_c1 = lerp(e);
+                r.v_c1 = self.geom.at(e).volume;
+            }
+            if !r.c2_done && phi1 >= e2 {
+                r.c2_done = true;
+                let e = e2.max(phi0);
+                r.p_c2 = lerp(e);
+                r.v_c2 = self.geom.at(e).volume;
+            }
+        }
+        // peak pressure with its neighbours, for a parabolic refinement
+        if p1 > r.p_max {
+            r.p_before_max = p0;
+            r.p_max = p1;
+            r.phi_p_max = phi1;
+            r.p_after_max = f64::NAN;
+        } else if r.p_after_max.is_nan() {
+            r.p_after_max = p1;
+        }
+        r.t_max = r.t_max.max(self.y[T]);
+    }
+
+    /// Close the cycle at BDC: results, composition memory, a fresh record.
+    fn finish_cycle(&mut self) {
+        let p = &self.params;
+        let r = &self.rec;
+        let a = |i: usize| r.acc[i - 3];
+        let vd = self.geom.swept_volume;
+        let fuel = a(A_QF) / (p.lower_heating_value * p.combustion_efficiency);
+        let m = self.y[M];
+        let x = (self.y[MB] / m).clamp(0.0, 1.0);
+        let u_end = m * props(self.y[T], x).u;
+        // parabolic refinement of the peak from three equally spaced samples
+        let (pm, p0, pp) = (r.p_before_max, r.p_max, r.p_after_max);
+        let (mut p_max, mut phi_max) = (p0, r.phi_p_max);
+        let den = pm - 2.0 * p0 + pp;
+        if pp.is_finite() && den < 0.0 {
+            let d = (0.5 * (pm - pp) / den).clamp(-0.5, 0.5);
+            p_max = p0 - 0.25 * (pm - pp) * d;
+            phi_max += d * self.last_step;
+        }
+        let p_comp = if r.injected && r.c1_done && r.c2_done && r.wiebe.theta_z < TWO_PI {
+            let n = (r.p_c2 / r.p_c1).ln() / (r.v_c1 / r.v_c2).ln().max(1e-9);
+            r.p_c2 * (r.v_c2 / self.geom.clearance_volume).powf(n.clamp(1.0, 1.6))
+        } else {
+            r.p_tdc
+        };
+        let air = r.trapped_mass - r.trapped_burnt;
+        let stoich = p.stoich_air_fuel * r.fuel;
+        let work = a(A_W);
+        let energy_in = a(A_QF) - a(A_QW) - work + a(A_HSC) - a(A_HEX);
+        self.last = CycleResult {
+            complete: self.cycles > 0 || !self.first_partial,
+            p_max,
+            angle_p_max: phi_max - TWO_PI,
+            p_comp,
+            imep: work / vd,
+            work,
+            eta_indicated: if fuel > 0.0 {
+                work / (fuel * p.lower_heating_value)
+            } else {
+                0.0
+            },
+            trapped_mass: r.trapped_mass,
+            trapped_pressure: r.trapped_pressure,
+            trapped_temperature: r.trapped_temperature,
+            trapped_air: air,
+            lambda_trapped: if stoich > 0.0 {
+                air / stoich
+            } else {
+                f64::INFINITY.min(1e9)
+            },
+            residual_fraction: if r.x_evo > 1e-9 {
+                (r.trapped_burnt / r.trapped_mass.max(1e-9) / r.x_evo).clamp(0.0, 1.0)
+            } else {
+                0.0
+            },
+            t_max: r.t_max,
+            scavenge_mass_in: a(A_MSC),
+            exhaust_mass_out: a(A_MEX),
+            fuel_mass: fuel,
+            exhaust_temperature: if a(A_MEXP) > 0.0 {
+                a(A_TEX) / a(A_MEXP)
+            } else {
+                0.0
+            },
+            mean_torque: a(A_TQ) / TWO_PI,
+            wall_heat: a(A_QW),
+            heat_release: a(A_QF),
+            soi: r.soi,
+            ignition_delay: r.ignition_delay,
+            start_of_combustion: r.wiebe.theta_z - TWO_PI,
+            mass_change: r.start_mass - m,
+            energy_defect: u_end - r.start_energy - energy_in,
+        };
+        if a(A_MEX) > 1e-9 {
+            self.x_exh = (a(A_MBEX) / a(A_MEX)).clamp(0.0, 1.0);
+        }
+        self.cycles += 1;
+        self.phi -= TWO_PI;
+        let keep = (
+            self.rec.p_ref,
+            self.rec.v_ref,
+            self.rec.t_ref,
+            self.rec.x_evo,
+        );
+        self.rec = CycleRecord::default();
+        (
+            self.rec.p_ref,
+            self.rec.v_ref,
+            self.rec.t_ref,
+            self.rec.x_evo,
+        ) = keep;
+        self.start_cycle_record();
+    }
+}
+
+impl Snapshot for Cylinder {
+    fn visit(&mut self, s: &mut dyn Slots) {
+        self.params.visit(s);
+        let g = &mut self.geom;
+        for v in [
+            &mut g.radius,
+            &mut g.lambda,
+            &mut g.piston_area,
+            &mut g.clearance_volume,
+            &mut g.swept_volume,
+        ] {
+            v.visit(s);
+        }
+        self.phase.visit(s);
+        self.phi.visit(s);
+        self.y.visit(s);
+        self.x_exh.visit(s);
+        self.rec.visit(s);
+        self.last.visit(s);
+        s.u64(&mut self.cycles);
+        self.first_partial.visit(s);
+        self.last_step.visit(s);
+    }
+}

@@ -1,0 +1,183 @@
+//! Constants of the crank-angle cylinder model of the MAN B&W 6S60MC, SI units, each with its
+//! source or the calibration that set it.
+
+use crate::snapshot::{Slots, Snapshot};
+
+/// Everything the cylinder model needs that is not a boundary condition.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CylinderParams {
+    // --- geometry (paper, Table 1; MODEL.md (19)-(21), (40)-(41)) ---
+    /// Bore, m (Table 1).
+    pub bore: f64,
+    /// Stroke, m (Table 1); crank radius R = stroke / 2 = 1.146 m.
+    pub stroke: f64,
+    /// Connecting rod length, m. MAN B&W S-type crosshead engines have lambda = R/l of about
+    /// 0.45-0.48; 2.460 m gives lambda = 0.466 for the 6S60MC (estimate, not a drawing value).
+    pub conrod: f64,
+    /// Geometric compression ratio (V_bdc / V_tdc). MC engines lie at about 17-20; the value is
+    /// set inside that range by the p_comp targets of Table 2 (calibration, see README).
+    pub compression_ratio: f64,
+    /// Reciprocating mass m_j, kg: piston with rod (about 2.4 t), crosshead with guide shoes
+    /// (about 2.0 t) and one third of the connecting rod (about 1.5 t): an estimate scaled from
+    /// published S-type masses; it only shapes the instantaneous torque, not its cycle mean.
+    pub reciprocating_mass: f64,
+
+    // --- scavenge ports ---
+    /// Height of the scavenge ports, m: 0.088 of the stroke, so that they open at about 135 deg
+    /// ATDC (45 deg before BDC), as uniflow MC engines do (port height ~0.08-0.1 S).
+    pub port_height: f64,
+    /// Share of the liner circumference that is open port (the rest are bars between ports).
+    pub port_width_share: f64,
+    /// Discharge coefficient of the ports (sharp-edged, inclined ports: 0.6-0.75).
+    pub port_cd: f64,
+
+    // --- exhaust valve (one central valve, hydraulically driven from the camshaft) ---
+    /// Exhaust valve opening, start of lift, rad ATDC (MC: ~105-115 deg ATDC).
+    pub evo: f64,
+    /// Exhaust valve closing, end of lift, rad ATDC (MC: ~250-270 deg ATDC).
+    pub evc: f64,
+    /// Crank angle from start of lift to full lift, rad.
+    pub valve_open_ramp: f64,
+    /// Crank angle from the start of closing to seating, rad.
+    pub valve_close_ramp: f64,
+    /// Valve disc (seat) diameter, m: about half the bore on MC engines.
+    pub valve_diameter: f64,
+    /// Maximum lift, m (L/d about 0.3).
+    pub valve_max_lift: f64,
+    /// Discharge coefficient of the valve on the smaller of curtain and seat area.
+    pub valve_cd: f64,
+    /// Uniflow scavenging shape n: the old-charge share of the gas that leaves is
+    /// 1 - (1 - z)^n for an old-charge share z in the cylinder (n = 1: perfect mixing; larger n:
+    /// closer to perfect displacement, as in a uniflow engine).
+    pub scavenge_displacement: f64,
+
+    // --- combustion (MODEL.md (36)-(39)) ---
+    /// Lower heating value of the fuel, J/kg (MDO/HFO ISO reference 42 700 kJ/kg).
+    pub lower_heating_value: f64,
+    /// Combustion efficiency eta_u.
+    pub combustion_efficiency: f64,
+    /// Stoichiometric air/fuel ratio L0 (MODEL.md (3)).
+    pub stoich_air_fuel: f64,
+    /// Premixed burn duration tau, rad.
+    pub wiebe_tau: f64,
+    /// Premixed shape factor m1.
+    pub wiebe_m1: f64,
+    /// Diffusion burn duration phi_zd at MCR fuel, rad.
+    pub wiebe_phi_zd: f64,
+    /// Diffusion shape factor m2.
+    pub wiebe_m2: f64,
+    /// Diffusion share Q_d (large two-strokes burn mostly in diffusion).
+    pub wiebe_qd: f64,
+    /// Fuel per cycle that phi_zd refers to, kg (MCR: 12 240 kW, 171 g/kWh, 10.5 cycles/s).
+    pub fuel_ref: f64,
+    /// Exponent of the diffusion duration on fuel per cycle: injection lasts longer with more
+    /// fuel, phi_zd = phi_zd_ref (m_f / m_f_ref)^e.
+    pub phi_zd_fuel_exponent: f64,
+    /// Cetane number for the Hardenberg-Hase ignition delay (HFO: about 35-40).
+    pub cetane_number: f64,
+    /// VIT: start of injection (rad, negative = before TDC) at the fuel index points
+    /// `vit_index`; linear in between, held outside (calibrated on the p_max of Table 2).
+    pub vit_soi: [f64; 3],
+    /// Fuel index points of the VIT curve (1.0 = MCR).
+    pub vit_index: [f64; 3],
+
+    // --- wall heat transfer (Woschni 1967) ---
+    /// Multiplier on the Woschni coefficient (1.0 = the published correlation).
+    pub woschni_scale: f64,
+    /// Mean wall temperature of cover, piston crown and liner, K (assumed: cover and crown run
+    /// at ~550-600 K, the liner top at ~450-500 K).
+    pub wall_temperature: f64,
+    /// Polytropic exponent of the motored pressure used by Woschni's combustion term.
+    pub motored_exponent: f64,
+
+    // --- integration ---
+    /// Largest crank-angle step, rad (the convergence study sets it; see tests).
+    pub max_step: f64,
+}
+
+const DEG: f64 = std::f64::consts::PI / 180.0;
+
+impl Default for CylinderParams {
+    fn default() -> Self {
+        CylinderParams {
+            bore: 0.600,
+            stroke: 2.292,
+            conrod: 2.460,
+            compression_ratio: 18.0,
+            reciprocating_mass: 6000.0,
+            port_height: 0.088 * 2.292,
+            port_width_share: 0.65,
+            port_cd: 0.70,
+            evo: 110.0 * DEG,
+            evc: 265.0 * DEG,
+            valve_open_ramp: 30.0 * DEG,
+            valve_close_ramp: 45.0 * DEG,
+            valve_diameter: 0.30,
+            valve_max_lift: 0.090,
+            valve_cd: 0.65,
+            scavenge_displacement: 3.0,
+            lower_heating_value: 42.7e6,
+            combustion_efficiency: 0.99,
+            stoich_air_fuel: 14.3,
+            wiebe_tau: 6.0 * DEG,
+            wiebe_m1: 2.0,
+            wiebe_phi_zd: 35.0 * DEG,
+            wiebe_m2: 0.6,
+            wiebe_qd: 0.85,
+            fuel_ref: 12240e3 * 171.0 / 3.6e9 / (6.0 * 105.0 / 60.0),
+            phi_zd_fuel_exponent: 0.5,
+            cetane_number: 38.0,
+            vit_soi: [-0.86 * DEG, -1.50 * DEG, -0.47 * DEG],
+            vit_index: [0.63, 0.81, 1.0],
+            woschni_scale: 1.0,
+            wall_temperature: 550.0,
+            motored_exponent: 1.36,
+            max_step: 1.0 * DEG,
+        }
+    }
+}
+
+impl CylinderParams {
+    /// Swept volume, m^3 (0.648 m^3 for the 6S60MC).
+    pub fn swept_volume(&self) -> f64 {
+        std::f64::consts::PI / 4.0 * self.bore * self.bore * self.stroke
+    }
+}
+
+impl Snapshot for CylinderParams {
+    fn visit(&mut self, s: &mut dyn Slots) {
+        self.bore.visit(s);
+        self.stroke.visit(s);
+        self.conrod.visit(s);
+        self.compression_ratio.visit(s);
+        self.reciprocating_mass.visit(s);
+        self.port_height.visit(s);
+        self.port_width_share.visit(s);
+        self.port_cd.visit(s);
+        self.evo.visit(s);
+        self.evc.visit(s);
+        self.valve_open_ramp.visit(s);
+        self.valve_close_ramp.visit(s);
+        self.valve_diameter.visit(s);
+        self.valve_max_lift.visit(s);
+        self.valve_cd.visit(s);
+        self.scavenge_displacement.visit(s);
+        self.lower_heating_value.visit(s);
+        self.combustion_efficiency.visit(s);
+        self.stoich_air_fuel.visit(s);
+        self.wiebe_tau.visit(s);
+        self.wiebe_m1.visit(s);
+        self.wiebe_phi_zd.visit(s);
+        self.wiebe_m2.visit(s);
+        self.wiebe_qd.visit(s);
+        self.fuel_ref.visit(s);
+        self.phi_zd_fuel_exponent.visit(s);
+        self.cetane_number.visit(s);
+        self.vit_soi.visit(s);
+        self.vit_index.visit(s);
+        self.woschni_scale.visit(s);
+        self.wall_temperature.visit(s);
+        self.motored_exponent.visit(s);
+        self.max_step.visit(s);
+    }
+}
