@@ -16,7 +16,7 @@ use super::cycle::CycleResult;
 use super::forces::torque;
 use super::gas_exchange::{orifice, port_cda, valve_cda};
 use super::gas_props::{enthalpy, props, R_GAS};
-use super::heat_transfer::{gas_velocity, woschni};
+use super::heat_transfer::{gas_velocity, woschni, woschni_factor};
 use super::injection::{ignition_delay, start_of_injection};
 use super::kinematics::Geometry;
 use super::params::CylinderParams;
@@ -188,6 +188,7 @@ struct Ctx {
     k_exh: f64,
     h_exh: f64,
     x_exh: f64,
+    woschni_factor: f64,
 }
 
 /// One cylinder of the engine.
@@ -200,6 +201,8 @@ pub struct Cylinder {
     /// Own crank angle, rad, in [pi, 3 pi).
     phi: f64,
     y: [f64; 3],
+    /// Volume at phi, m^3 (cached: V(phi) costs a sin/cos and a sqrt).
+    vol: f64,
     /// Burnt fraction of the exhaust receiver gas (backflow), from this cylinder's outflow.
     x_exh: f64,
     rec: CycleRecord,
@@ -227,6 +230,7 @@ impl Cylinder {
             phase,
             phi: PI,
             y: [0.0; 3],
+            vol: 1.0,
             x_exh: 0.5,
             rec: CycleRecord::default(),
             last: CycleResult::default(),
@@ -251,6 +255,7 @@ impl Cylinder {
         let p = p0 * ratio.powf(1.35);
         let m = p * k.volume / (R_GAS * temp);
         self.y = [m, temp, 0.0];
+        self.vol = k.volume;
         self.x_exh = 0.5;
         self.rec = CycleRecord::default();
         // past the injection point: this cycle runs without fuel
@@ -280,7 +285,7 @@ impl Cylinder {
 
     /// Cylinder pressure, Pa.
     pub fn pressure(&self) -> f64 {
-        self.y[M] * R_GAS * self.y[T] / self.geom.at(self.phi).volume
+        self.y[M] * R_GAS * self.y[T] / self.vol
     }
     /// Mean gas temperature, K.
     pub fn temperature(&self) -> f64 {
@@ -296,7 +301,7 @@ impl Cylinder {
     }
     /// Cylinder volume, m^3.
     pub fn volume(&self) -> f64 {
-        self.geom.at(self.phi).volume
+        self.vol
     }
     /// Own crank angle, rad from firing TDC, in [0, 2 pi).
     pub fn crank_angle(&self) -> f64 {
@@ -343,12 +348,15 @@ impl Cylinder {
             k_exh: pe.kappa,
             h_exh: pe.h(t_exh),
             x_exh: self.x_exh,
+            woschni_factor: self.params.woschni_scale * woschni_factor(self.params.bore),
         }
     }
 
-    /// Right-hand side: derivatives per rad of crank angle.
+    /// Right-hand side: derivatives per rad of crank angle, and the wall heat transfer
+    /// coefficient used. `hw_frozen`: reuse a coefficient (the second Heun stage takes the first
+    /// stage's: it varies slowly, and this saves three transcendental calls per step).
     #[inline]
-    fn rhs(&self, phi: f64, y: &[f64; NY], c: &Ctx) -> [f64; NY] {
+    fn rhs(&self, phi: f64, y: &[f64; NY], c: &Ctx, hw_frozen: Option<f64>) -> ([f64; NY], f64) {
         let p = &self.params;
         let g = &self.geom;
         let kin = g.at(phi);
@@ -398,17 +406,22 @@ impl Cylinder {
         }
 
         // wall heat, Woschni; area: cover + piston crown + wetted liner
-        let gas_exchange = cda_p > 0.0 || cda_v > 0.0;
-        let mut comb_term = 0.0;
-        if self.rec.injected && phi > self.rec.wiebe.theta_z && !gas_exchange {
-            let p_mot =
-                self.rec.p_ref * (p.motored_exponent * (self.rec.v_ref / kin.volume).ln()).exp();
-            comb_term = g.swept_volume * self.rec.t_ref / (self.rec.p_ref * self.rec.v_ref)
-                * (pres - p_mot);
-        }
-        let w = gas_velocity(c.piston_speed, gas_exchange, comb_term);
+        let hw = match hw_frozen {
+            Some(h) => h,
+            None => {
+                let gas_exchange = cda_p > 0.0 || cda_v > 0.0;
+                let mut comb_term = 0.0;
+                if self.rec.injected && phi > self.rec.wiebe.theta_z && !gas_exchange {
+                    let p_mot = self.rec.p_ref
+                        * (p.motored_exponent * (self.rec.v_ref / kin.volume).ln()).exp();
+                    comb_term = g.swept_volume * self.rec.t_ref / (self.rec.p_ref * self.rec.v_ref)
+                        * (pres - p_mot);
+                }
+                let w = gas_velocity(c.piston_speed, gas_exchange, comb_term);
+                woschni(c.woschni_factor, pres, temp, w)
+            }
+        };
         let area = 2.0 * g.piston_area + PI * p.bore * (kin.x + g.clearance_volume / g.piston_area);
-        let hw = p.woschni_scale * woschni(p.bore, pres, temp, w);
         let dqw = hw * area * (temp - p.wall_temperature) * inv_omega;
 
         let dm = dm_p + dm_v + dmf;
@@ -445,7 +458,7 @@ impl Cylinder {
         d[A_QW] = dqw;
         d[A_QF] = dqf;
         d[A_TQ] = tq;
-        d
+        (d, hw)
     }
 
     /// Burnt fraction and temperature of the gas leaving through the valve. Uniflow scavenging
@@ -508,7 +521,13 @@ impl Cylinder {
         let mut left = dphi;
         while left > 1e-12 {
             let h = h0.min(left).min(3.0 * PI - self.phi).max(1e-12);
-            self.step(h, b, &c, &mut acc);
+            if self.in_main_combustion(h) {
+                // half steps where the heat release rate is steep
+                self.step(0.5 * h, b, &c, &mut acc);
+                self.step(0.5 * h, b, &c, &mut acc);
+            } else {
+                self.step(h, b, &c, &mut acc);
+            }
             left -= h;
             if self.phi >= 3.0 * PI - 1e-9 {
                 self.finish_cycle();
@@ -533,6 +552,15 @@ impl Cylinder {
         fl
     }
 
+    /// The step (phi, phi + h] overlaps the start and first half of the diffusion burn.
+    fn in_main_combustion(&self, h: f64) -> bool {
+        let w = &self.rec.wiebe;
+        self.rec.injected
+            && self.rec.fuel > 0.0
+            && self.phi + h > w.theta_z
+            && self.phi < w.theta_z + w.tau + 0.5 * w.phi_zd
+    }
+
     /// One Heun (RK2) step of `h` rad, with the events of the cycle recorded at its end.
     fn step(&mut self, h: f64, b: &Boundary, c: &Ctx, acc: &mut [f64; NACC]) {
         let phi0 = self.phi;
@@ -540,14 +568,14 @@ impl Cylinder {
         let t0 = self.y[T];
         let mut y0 = [0.0; NY];
         y0[..3].copy_from_slice(&self.y);
-        let k1 = self.rhs(phi0, &y0, c);
+        let (k1, hw) = self.rhs(phi0, &y0, c, None);
         let mut y1 = y0;
         for i in 0..NY {
             y1[i] += h * k1[i];
         }
         y1[M] = y1[M].max(1e-6);
         y1[MB] = y1[MB].clamp(0.0, y1[M]);
-        let k2 = self.rhs(phi0 + h, &y1, c);
+        let (k2, _) = self.rhs(phi0 + h, &y1, c, Some(hw));
         for i in 0..3 {
             self.y[i] += 0.5 * h * (k1[i] + k2[i]);
         }
@@ -560,6 +588,7 @@ impl Cylinder {
             self.rec.acc[i] += d;
         }
         self.phi = phi0 + h;
+        self.vol = self.geom.at(self.phi).volume;
         // injection starts within this step: latch it with p, T interpolated to the start
         let soi_phi = TWO_PI + start_of_injection(&self.params, b.fuel_index);
         if !self.rec.injected && self.phi >= soi_phi {
@@ -617,8 +646,8 @@ impl Cylinder {
             r.p_before_max = p0;
             r.p_max = p1;
             r.phi_p_max = phi1;
-            r.p_after_max = f64::NAN;
-        } else if r.p_after_max.is_nan() {
+            r.p_after_max = -1.0;
+        } else if r.p_after_max < 0.0 {
             r.p_after_max = p1;
         }
         r.t_max = r.t_max.max(self.y[T]);
@@ -638,7 +667,7 @@ impl Cylinder {
         let (pm, p0, pp) = (r.p_before_max, r.p_max, r.p_after_max);
         let (mut p_max, mut phi_max) = (p0, r.phi_p_max);
         let den = pm - 2.0 * p0 + pp;
-        if pp.is_finite() && den < 0.0 {
+        if pp >= 0.0 && den < 0.0 {
             let d = (0.5 * (pm - pp) / den).clamp(-0.5, 0.5);
             p_max = p0 - 0.25 * (pm - pp) * d;
             phi_max += d * self.last_step;
@@ -735,6 +764,7 @@ impl Snapshot for Cylinder {
         self.phase.visit(s);
         self.phi.visit(s);
         self.y.visit(s);
+        self.vol.visit(s);
         self.x_exh.visit(s);
         self.rec.visit(s);
         self.last.visit(s);

@@ -4,11 +4,16 @@
 //! C1 = 6.18 during gas exchange, 2.28 otherwise; C2 = 3.24e-3 m/(s K) during combustion and
 //! expansion, 0 otherwise; reference state (p_r, V_r, T_r) at exhaust valve closing.
 
-/// Woschni heat transfer coefficient, W/(m^2 K).
+/// The constant factor 3.26 D^-0.2 of Woschni's coefficient.
+pub fn woschni_factor(bore: f64) -> f64 {
+    3.26 * bore.max(1e-3).powf(-0.2)
+}
+
+/// Woschni heat transfer coefficient, W/(m^2 K); `factor` from [`woschni_factor`].
 #[inline]
-pub fn woschni(bore: f64, pressure: f64, temperature: f64, gas_velocity: f64) -> f64 {
+pub fn woschni(factor: f64, pressure: f64, temperature: f64, gas_velocity: f64) -> f64 {
     let pw = (pressure * 1e-3).max(1.0) * gas_velocity.max(0.1);
-    3.26 * bore.powf(-0.2) * (0.8 * pw.ln() - 0.55 * temperature.max(200.0).ln()).exp()
+    factor * (0.8 * pw.ln() - 0.55 * temperature.max(200.0).ln()).exp()
 }
 
 /// Characteristic gas velocity w, m/s.
@@ -25,7 +30,12 @@ mod tests {
     #[test]
     fn order_of_magnitude() {
         // near TDC of a large two-stroke: ~ 1-3 kW/(m^2 K)
-        let h = woschni(0.6, 140e5, 1800.0, gas_velocity(8.0, false, 3000.0));
+        let h = woschni(
+            woschni_factor(0.6),
+            140e5,
+            1800.0,
+            gas_velocity(8.0, false, 3000.0),
+        );
         assert!(h > 800.0 && h < 4000.0, "{h}");
     }
 }

@@ -46,7 +46,7 @@ mod tests {
         let p = CylinderParams::default();
         assert_eq!(start_of_injection(&p, 0.2), p.vit_soi[0]);
         assert_eq!(start_of_injection(&p, 1.3), p.vit_soi[2]);
-        let mid = start_of_injection(&p, 0.875);
+        let mid = start_of_injection(&p, 0.5 * (p.vit_index[1] + p.vit_index[2]));
         assert!((mid - 0.5 * (p.vit_soi[1] + p.vit_soi[2])).abs() < 1e-12);
         // ~120 bar, 850 K at 8 m/s: a few degrees
         let id = ignition_delay(&p, 120e5, 850.0, 8.0).to_degrees();
