@@ -212,6 +212,8 @@ pub struct Cylinder {
     first_partial: bool,
     /// Size of the last integration step, rad.
     last_step: f64,
+    /// Woschni's constant factor times `params.woschni_scale` (derived from the parameters).
+    woschni_factor: f64,
 }
 
 /// Bring an angle into the cycle window [pi, 3 pi).
@@ -237,6 +239,7 @@ impl Cylinder {
             cycles: 0,
             first_partial: true,
             last_step: 0.0,
+            woschni_factor: 0.0,
         };
         c.reset(&super::boundary::representative_boundary(1.0), 0.0);
         c
@@ -246,6 +249,8 @@ impl Cylinder {
     /// scavenge air: p and T polytropic from the scavenge state at BDC. The cycle under way is
     /// not counted (no fuel until the next injection).
     pub fn reset(&mut self, b: &Boundary, crank: f64) {
+        self.geom = Geometry::new(&self.params);
+        self.woschni_factor = self.params.woschni_scale * woschni_factor(self.params.bore);
         self.phi = cycle_angle(crank - self.phase);
         let k = self.geom.at(self.phi);
         let ratio = self.geom.v_bdc() / k.volume;
@@ -348,7 +353,7 @@ impl Cylinder {
             k_exh: pe.kappa,
             h_exh: pe.h(t_exh),
             x_exh: self.x_exh,
-            woschni_factor: self.params.woschni_scale * woschni_factor(self.params.bore),
+            woschni_factor: self.woschni_factor,
         }
     }
 
@@ -356,7 +361,13 @@ impl Cylinder {
     /// coefficient used. `hw_frozen`: reuse a coefficient (the second Heun stage takes the first
     /// stage's: it varies slowly, and this saves three transcendental calls per step).
     #[inline]
-    fn rhs(&self, phi: f64, y: &[f64; NY], c: &Ctx, hw_frozen: Option<f64>) -> ([f64; NY], f64) {
+    fn rhs(
+        &self,
+        phi: f64,
+        y: &[f64; NY],
+        c: &Ctx,
+        hw_frozen: Option<f64>,
+    ) -> ([f64; NY], f64, f64) {
         let p = &self.params;
         let g = &self.geom;
         let kin = g.at(phi);
@@ -458,7 +469,7 @@ impl Cylinder {
         d[A_QW] = dqw;
         d[A_QF] = dqf;
         d[A_TQ] = tq;
-        (d, hw)
+        (d, hw, kin.volume)
     }
 
     /// Burnt fraction and temperature of the gas leaving through the valve. Uniflow scavenging
@@ -568,14 +579,14 @@ impl Cylinder {
         let t0 = self.y[T];
         let mut y0 = [0.0; NY];
         y0[..3].copy_from_slice(&self.y);
-        let (k1, hw) = self.rhs(phi0, &y0, c, None);
+        let (k1, hw, _) = self.rhs(phi0, &y0, c, None);
         let mut y1 = y0;
         for i in 0..NY {
             y1[i] += h * k1[i];
         }
         y1[M] = y1[M].max(1e-6);
         y1[MB] = y1[MB].clamp(0.0, y1[M]);
-        let (k2, _) = self.rhs(phi0 + h, &y1, c, Some(hw));
+        let (k2, _, v1) = self.rhs(phi0 + h, &y1, c, Some(hw));
         for i in 0..3 {
             self.y[i] += 0.5 * h * (k1[i] + k2[i]);
         }
@@ -588,7 +599,7 @@ impl Cylinder {
             self.rec.acc[i] += d;
         }
         self.phi = phi0 + h;
-        self.vol = self.geom.at(self.phi).volume;
+        self.vol = v1;
         // injection starts within this step: latch it with p, T interpolated to the start
         let soi_phi = TWO_PI + start_of_injection(&self.params, b.fuel_index);
         if !self.rec.injected && self.phi >= soi_phi {
@@ -771,5 +782,6 @@ impl Snapshot for Cylinder {
         s.u64(&mut self.cycles);
         self.first_partial.visit(s);
         self.last_step.visit(s);
+        self.woschni_factor.visit(s);
     }
 }
