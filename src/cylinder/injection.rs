@@ -21,7 +21,7 @@ pub fn start_of_injection(p: &CylinderParams, index: f64) -> f64 {
 
 /// Ignition delay, rad, Hardenberg & Hase (SAE 790493), from the pressure (Pa) and temperature
 /// (K) at the start of injection and the mean piston speed (m/s):
-/// tau[deg CA] = (0.36 + 0.22 c_m) exp(E_A (1/(R T) - 1/17190) (21.2 / (p[bar] - 12.4))^0.63),
+/// tau_degCA = (0.36 + 0.22 c_m) exp(E_A (1/(R T) - 1/17190) (21.2 / (p_bar - 12.4))^0.63),
 /// E_A = 618 840 / (CN + 25) J/mol.
 pub fn ignition_delay(
     p: &CylinderParams,

@@ -9,6 +9,36 @@
 //! - [`cylinder`]: single-zone state and integrator (34)-(35); [`cycle`]: per-cycle results;
 //! - [`bank`]: six cylinders, firing order 1-5-3-4-2-6; [`steady`]: the standalone driver;
 //! - [`boundary`]: what the mean value model supplies, and representative values.
+//!
+//! # Use inside the engine
+//!
+//! The mean value model builds a [`Boundary`] from its receiver states, speed and rack each
+//! time step and calls [`CylinderBank::advance_time`] (or `advance` with a crank angle); the
+//! bank splits the angle into steps of at most `CylinderParams::max_step` and returns
+//! [`BankFlows`]: the totals over the advance of the scavenge air taken from the scavenge
+//! receiver, the gas put into the exhaust receiver (mass, sensible enthalpy referred to
+//! 298.15 K, and the mass-averaged temperature of the outflow), the mean indicated torque
+//! (sum of F_T R of the six cylinders) and the indicated work. Divide by `dt` for rates.
+//! Nothing allocates per step; the bank is plain data (`Clone` copies the state, and
+//! [`Snapshot`](crate::snapshot::Snapshot) serializes it).
+//!
+//! # Choices
+//!
+//! - Single zone, state (m, T, m_b): m_b is the mass of stoichiometric combustion products,
+//!   the rest is air; properties depend on T and the burnt fraction ([`gas_props`]).
+//! - Fuel is latched at the start of injection; the start of combustion is the start of
+//!   injection (VIT curve over the fuel index) plus the Hardenberg-Hase ignition delay at the
+//!   p, T of the start of injection. The diffusion duration grows with the square root of the
+//!   fuel per cycle.
+//! - Uniflow scavenging: the valve outflow carries more old charge than the mean (a purity
+//!   shape 1 - (1 - z)^n) and is hotter than the mean, as the fresh air stays near the scavenge
+//!   temperature; the mixing limit is n = 1.
+//! - Heun (explicit RK2) in crank angle, 1 deg by default, half steps through the start and
+//!   first half of the diffusion burn; flow laws are linear within 3 % of pressure equality so
+//!   the explicit scheme does not ring when cylinder and receiver pressures meet.
+//! - Calibrated (tests/cylinder_targets.rs prints the figures): the compression ratio inside
+//!   the published range, the VIT timing points by p_max, and the part-load scavenge pressures
+//!   of [`representative_boundary`] by p_comp, all against the measured Table 2.
 
 pub mod bank;
 pub mod boundary;
