@@ -168,3 +168,52 @@ fn trace_is_an_indicator_diagram() {
     let top = r.trace.iter().map(|t| t.p).fold(0.0, f64::max);
     assert!((top / r.cycle.p_max - 1.0).abs() < 0.01);
 }
+
+#[test]
+fn motored_cycle_peaks_at_tdc_and_loses_work_to_the_walls() {
+    let p = CylinderParams::default();
+    let b = marine_diesel::cylinder::Boundary {
+        fuel_per_cycle: 0.0,
+        ..representative_boundary(1.0)
+    };
+    let c = run_to_steady(&p, &b, p.max_step, 60, 1e-6, false).cycle;
+    println!(
+        "motored at MCR boundary: p_max {:.2} MPa at {:.2} deg, p_comp {:.2} MPa, IMEP {:.3} bar",
+        c.p_max / 1e6,
+        c.angle_p_max.to_degrees(),
+        c.p_comp / 1e6,
+        c.imep / 1e5
+    );
+    // heat loss shifts the motored peak slightly before TDC
+    assert!(c.angle_p_max.to_degrees() < 0.5 && c.angle_p_max.to_degrees() > -3.0);
+    assert!((c.p_comp / c.p_max - 1.0).abs() < 0.01);
+    assert!(c.imep < 0.0 && c.imep > -0.5e5);
+    assert!(c.fuel_mass == 0.0 && c.heat_release == 0.0);
+}
+
+#[test]
+fn earlier_injection_raises_pmax() {
+    let mut p = CylinderParams::default();
+    let b = representative_boundary(1.0);
+    let base = run_to_steady(&p, &b, p.max_step, 60, 1e-6, false).cycle;
+    p.vit_soi[2] -= 3f64.to_radians();
+    let early = run_to_steady(&p, &b, p.max_step, 60, 1e-6, false).cycle;
+    assert!(
+        early.p_max > base.p_max * 1.03,
+        "{} vs {}",
+        early.p_max,
+        base.p_max
+    );
+    assert!((early.p_comp / base.p_comp - 1.0).abs() < 0.01);
+}
+
+#[test]
+fn engine_air_flow_at_mcr_is_mc_typical() {
+    let b = representative_boundary(1.0);
+    let c = steady(1.0).cycle;
+    let cycles_per_s = 6.0 * b.speed / (2.0 * std::f64::consts::PI);
+    let air = c.scavenge_mass_in * cycles_per_s;
+    let specific = air * 3600.0 / 12240.0; // kg/kWh
+    println!("scavenge air at MCR: {air:.1} kg/s, {specific:.2} kg/kWh");
+    assert!(specific > 7.0 && specific < 9.0);
+}

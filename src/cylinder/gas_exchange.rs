@@ -148,7 +148,7 @@ mod tests {
         assert_eq!(port_cda(&p, &g, g.at(100.0 * deg).x), 0.0);
         assert!(port_cda(&p, &g, g.at(180.0 * deg).x) > 0.1);
         assert_eq!(valve_cda(&p, 90.0 * deg), 0.0);
-        assert!(valve_cda(&p, 180.0 * deg) > 0.04);
+        assert!(valve_cda(&p, 180.0 * deg) > 0.03);
         assert_eq!(valve_cda(&p, 300.0 * deg), 0.0);
     }
 }

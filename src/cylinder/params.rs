@@ -40,7 +40,9 @@ pub struct CylinderParams {
     pub valve_open_ramp: f64,
     /// Crank angle from the start of closing to seating, rad.
     pub valve_close_ramp: f64,
-    /// Valve disc (seat) diameter, m: about half the bore on MC engines.
+    /// Valve seat diameter, m: 0.45 of the bore, inside the ~0.45-0.5 D of uniflow MC engines;
+    /// the value within that band is set so that the scavenge air through a cylinder at MCR
+    /// is about 26-27 kg/s for the engine (specific air consumption ~7.9 kg/kWh, MC-typical).
     pub valve_diameter: f64,
     /// Maximum lift, m (L/d about 0.3).
     pub valve_max_lift: f64,
@@ -112,7 +114,7 @@ impl Default for CylinderParams {
             evc: 265.0 * DEG,
             valve_open_ramp: 30.0 * DEG,
             valve_close_ramp: 45.0 * DEG,
-            valve_diameter: 0.30,
+            valve_diameter: 0.27,
             valve_max_lift: 0.090,
             valve_cd: 0.65,
             scavenge_displacement: 3.0,
@@ -127,7 +129,7 @@ impl Default for CylinderParams {
             fuel_ref: 12240e3 * 171.0 / 3.6e9 / (6.0 * 105.0 / 60.0),
             phi_zd_fuel_exponent: 0.5,
             cetane_number: 38.0,
-            vit_soi: [-0.86 * DEG, -1.50 * DEG, -0.47 * DEG],
+            vit_soi: [-0.92 * DEG, -1.52 * DEG, -0.56 * DEG],
             vit_index: [0.63, 0.81, 1.0],
             woschni_scale: 1.0,
             wall_temperature: 550.0,
