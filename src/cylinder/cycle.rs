@@ -28,7 +28,7 @@ pub struct CycleResult {
     pub trapped_temperature: f64,
     /// Air (not burnt gas) in the trapped charge, kg.
     pub trapped_air: f64,
-    /// Trapped air over the stoichiometric air of the cycle's fuel.
+    /// Trapped air over the stoichiometric air of the cycle's fuel (0 for a cycle without fuel).
     pub lambda_trapped: f64,
     /// Share of the trapped charge that is gas of the previous cycle (residual).
     pub residual_fraction: f64,

@@ -709,11 +709,7 @@ impl Cylinder {
             trapped_pressure: r.trapped_pressure,
             trapped_temperature: r.trapped_temperature,
             trapped_air: air,
-            lambda_trapped: if stoich > 0.0 {
-                air / stoich
-            } else {
-                f64::INFINITY.min(1e9)
-            },
+            lambda_trapped: if stoich > 0.0 { air / stoich } else { 0.0 },
             residual_fraction: if r.x_evo > 1e-9 {
                 (r.trapped_burnt / r.trapped_mass.max(1e-9) / r.x_evo).clamp(0.0, 1.0)
             } else {
