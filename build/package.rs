@@ -7,6 +7,7 @@
 //!   package-fmu --lib PATH --out PATH        explicit library and archive paths
 
 use marine_diesel::fmi::model_description::model_description;
+use marine_diesel::fmi::osp::osp_model_description;
 use marine_diesel::fmi::variables::table;
 use marine_diesel::fmi::{guid, MODEL_IDENTIFIER};
 use std::io::Write;
@@ -16,6 +17,10 @@ use zip::write::SimpleFileOptions;
 const COMMITTED_MD: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
     "/modelDescription/modelDescription.xml"
+);
+const COMMITTED_OSP: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/modelDescription/MarineDiesel_OspModelDescription.xml"
 );
 
 fn main() {
@@ -35,9 +40,13 @@ fn arg_value(args: &[String], flag: &str) -> Option<PathBuf> {
 fn run() -> Result<(), String> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     if args.iter().any(|a| a == "--write-model-description") {
-        std::fs::write(COMMITTED_MD, model_description())
-            .map_err(|e| format!("{COMMITTED_MD}: {e}"))?;
-        println!("wrote {COMMITTED_MD}");
+        for (path, text) in [
+            (COMMITTED_MD, model_description()),
+            (COMMITTED_OSP, osp_model_description()),
+        ] {
+            std::fs::write(path, text).map_err(|e| format!("{path}: {e}"))?;
+            println!("wrote {path}");
+        }
         return Ok(());
     }
     let exe = std::env::current_exe().map_err(|e| e.to_string())?;
@@ -51,6 +60,9 @@ fn run() -> Result<(), String> {
             .join(format!("{MODEL_IDENTIFIER}.fmu"))
     });
     pack(&lib, &out)?;
+    // OSP tools look for the interface description beside the FMU, named after it.
+    let osp = out.with_file_name(format!("{MODEL_IDENTIFIER}_OspModelDescription.xml"));
+    std::fs::write(&osp, osp_model_description()).map_err(|e| format!("{}: {e}", osp.display()))?;
     println!(
         "wrote {} ({} variables, GUID {})",
         out.display(),

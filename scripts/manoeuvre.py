@@ -32,14 +32,17 @@ def setpoint_signal():
             rows.append((t, SETPOINTS[i - 1][1] * RPM))
         rows.append((t, rpm * RPM))
     rows.append((STOP_TIME, SETPOINTS[-1][1] * RPM))
-    return np.array(rows, dtype=[("time", np.float64), ("speedSetpoint", np.float64)])
+    # fuelIndex is the governor's upper rack limit; no external load besides the propeller law.
+    rows = [(t, sp, 1.1, 0.0) for t, sp in rows]
+    names = ["time", "speedSetpoint", "fuelIndex", "loadTorque"]
+    return np.array(rows, dtype=[(n, np.float64) for n in names])
 
 
 def simulate(fmu=FMU, step=0.002, start_values=None, stop_time=STOP_TIME):
     """Run the manoeuvre; returns fmpy's structured result array."""
     from fmpy import simulate_fmu
 
-    values = {"governorEnabled": True, "propellerLawLoad": True, "fuelIndex": 1.1}
+    values = {"governorEnabled": True, "propellerLawLoad": True}
     values.update(start_values or {})
     return simulate_fmu(
         str(fmu),

@@ -112,6 +112,93 @@ def run_loop(step=STEP, stop_time=STOP_TIME):
     return rows
 
 
+SYSTEMS = ROOT / "systems" / "voyage"
+BUILD = ROOT / "target" / "systems" / "voyage"
+
+
+def _fill(template, step):
+    """A system file with the start values this script computes filled in."""
+    text = template.read_text()
+    for key, value in {"@STEP@": step, "@INITIAL_SPEED@": HALF_AHEAD_RPM * RPM,
+                       "@SHIP_SPEED@": half_ahead_ship_speed()}.items():
+        text = text.replace(key, repr(float(value)))
+    return text
+
+
+def build_ssp(step=STEP):
+    """Packs MarineDiesel_voyage.ssp: the .ssd, the parameter values and the three FMUs."""
+    import zipfile
+
+    BUILD.mkdir(parents=True, exist_ok=True)
+    ssp = BUILD / "MarineDiesel_voyage.ssp"
+    with zipfile.ZipFile(ssp, "w", zipfile.ZIP_DEFLATED) as z:
+        z.writestr("SystemStructure.ssd", (SYSTEMS / "SystemStructure.ssd").read_text())
+        z.writestr("resources/voyage.ssv", _fill(SYSTEMS / "voyage.ssv", step))
+        for fmu in (FMU, PROPELLER, HULL):
+            z.write(fmu, f"resources/{fmu.name}")
+    return ssp
+
+
+def run_ssp(step=STEP, stop_time=STOP_TIME):
+    """The system as an SSP, run by fmpy.ssp (a fixed-step Jacobi master as well)."""
+    from fmpy.ssp.simulation import simulate_ssp
+    from fmpy.ssp.ssd import read_ssv
+
+    ssp = build_ssp(step)
+    params = read_ssv(str(ssp), resource="resources/voyage.ssv")
+    for p in params.parameters:
+        # fmpy.ssp hands SSV booleans on as the strings "true"/"false"; give it real booleans.
+        if p.type == "Boolean":
+            p.value = p.value == "true"
+    inputs = {name: (lambda t, n=name: telegraph(t)[n]) for name in ("speedSetpoint", "fuelIndex")}
+    res = simulate_ssp(str(ssp), stop_time=stop_time, step_size=step, parameter_set=params,
+                       input=inputs)
+    rows = np.zeros(len(res), dtype=[("time", float)] + [(f"{c}.{v}", float) for c, v in RECORD])
+    # fmpy.ssp records each row after the step that starts at its time stamp.
+    rows["time"] = res["time"] + step
+    for c, v in RECORD:
+        rows[f"{c}.{v}"] = res[f"{c}.{v}"]
+    return rows
+
+
+def run_libcosim(step=STEP, stop_time=STOP_TIME):
+    """The OSP system structure run by libcosim, the telegraph given through an override."""
+    import shutil
+
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimManipulator import CosimManipulator
+    from libcosimpy.CosimObserver import CosimObserver
+
+    log_output_level(CosimLogLevel.WARNING)
+    BUILD.mkdir(parents=True, exist_ok=True)
+    for f in (FMU, FMU.with_name("MarineDiesel_OspModelDescription.xml"), PROPELLER, HULL):
+        shutil.copy(f, BUILD / f.name)
+    (BUILD / "OspSystemStructure.xml").write_text(_fill(SYSTEMS / "OspSystemStructure.xml", step))
+    ex = CosimExecution.from_osp_config_file(str(BUILD))
+    index = {name: ex.slave_index_from_instance_name(name) for name in ("engine", "propeller", "hull")}
+    vr = {c: {v.name.decode(): v.reference for v in ex.slave_variables(i)} for c, i in index.items()}
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    manip = CosimManipulator.create_override()
+    ex.add_manipulator(manip)
+    ns = 1_000_000_000
+    n = int(round(stop_time / step))
+    rows = np.zeros(n + 1, dtype=[("time", float)] + [(f"{c}.{v}", float) for c, v in RECORD])
+    engine = index["engine"]
+    names = list(telegraph(0.0))
+    for k in range(n + 1):
+        t = k * step
+        rows[k] = (t, *[obs.last_real_values(index[c], [vr[c][v]])[0] for c, v in RECORD])
+        if k == n:
+            break
+        cmd = telegraph(t)
+        manip.slave_real_values(engine, [vr["engine"][m] for m in names], [cmd[m] for m in names])
+        ex.step()
+    ex.stop()
+    return rows
+
+
 def plot(rows, path):
     import matplotlib
 
@@ -138,10 +225,11 @@ def plot(rows, path):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=str(OUT))
+    ap.add_argument("--master", default="loop", choices=["loop", "ssp", "libcosim"])
     args = ap.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    rows = run_loop()
+    rows = {"loop": run_loop, "ssp": run_ssp, "libcosim": run_libcosim}[args.master]()
     plot(rows, out / "voyage.png")
     sel = (rows["time"] > T_FUEL_CUT - 50) & (rows["time"] < T_FUEL_CUT)
     print(f"full ahead, settled: {np.mean(rows['engine.shaftSpeed'][sel]) / RPM:.1f} rpm, "

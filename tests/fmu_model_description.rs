@@ -1,7 +1,9 @@
-//! The committed modelDescription/modelDescription.xml is the generated one.
+//! The committed modelDescription/modelDescription.xml (and the OSP interface description) are
+//! the generated ones.
 //! Regenerate with: cargo run --bin package-fmu -- --write-model-description
 
 use marine_diesel::fmi::model_description::model_description;
+use marine_diesel::fmi::osp::osp_model_description;
 use marine_diesel::fmi::variables::{table, Causality};
 
 #[test]
@@ -13,6 +15,19 @@ fn committed_model_description_is_the_generated_one() {
     let committed = std::fs::read_to_string(path).expect("committed model description");
     assert!(
         committed == model_description(),
+        "{path} is stale: run `cargo run --bin package-fmu -- --write-model-description`"
+    );
+}
+
+#[test]
+fn committed_osp_description_is_the_generated_one() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/modelDescription/MarineDiesel_OspModelDescription.xml"
+    );
+    let committed = std::fs::read_to_string(path).expect("committed OSP description");
+    assert!(
+        committed == osp_model_description(),
         "{path} is stale: run `cargo run --bin package-fmu -- --write-model-description`"
     );
 }

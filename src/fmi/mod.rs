@@ -15,6 +15,7 @@ pub mod guid;
 pub mod instance;
 pub mod logger;
 pub mod model_description;
+pub mod osp;
 pub mod resource;
 pub mod state;
 pub mod types;

@@ -8,9 +8,9 @@ use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 use std::io;
 
-type W = Writer<Vec<u8>>;
+pub(crate) type W = Writer<Vec<u8>>;
 
-fn start(w: &mut W, name: &str, attrs: &[(&str, String)]) -> io::Result<()> {
+pub(crate) fn start(w: &mut W, name: &str, attrs: &[(&str, String)]) -> io::Result<()> {
     let mut e = BytesStart::new(name);
     for (k, v) in attrs {
         e.push_attribute((*k, v.as_str()));
@@ -18,7 +18,7 @@ fn start(w: &mut W, name: &str, attrs: &[(&str, String)]) -> io::Result<()> {
     w.write_event(Event::Start(e))
 }
 
-fn empty(w: &mut W, name: &str, attrs: &[(&str, String)]) -> io::Result<()> {
+pub(crate) fn empty(w: &mut W, name: &str, attrs: &[(&str, String)]) -> io::Result<()> {
     let mut e = BytesStart::new(name);
     for (k, v) in attrs {
         e.push_attribute((*k, v.as_str()));
@@ -26,11 +26,11 @@ fn empty(w: &mut W, name: &str, attrs: &[(&str, String)]) -> io::Result<()> {
     w.write_event(Event::Empty(e))
 }
 
-fn end(w: &mut W, name: &str) -> io::Result<()> {
+pub(crate) fn end(w: &mut W, name: &str) -> io::Result<()> {
     w.write_event(Event::End(BytesEnd::new(name)))
 }
 
-fn s(x: impl ToString) -> String {
+pub(crate) fn s(x: impl ToString) -> String {
     x.to_string()
 }
 
@@ -122,7 +122,7 @@ fn write(t: &Table) -> io::Result<Vec<u8>> {
     Ok(out)
 }
 
-fn write_units(w: &mut W, quantities: &[Quantity]) -> io::Result<()> {
+pub(crate) fn write_units(w: &mut W, quantities: &[Quantity]) -> io::Result<()> {
     start(w, "UnitDefinitions", &[])?;
     for q in quantities {
         let unit = q.unit().unwrap_or_default();
