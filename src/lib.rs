@@ -9,6 +9,7 @@ pub mod engine;
 pub mod fmi;
 pub mod params;
 pub mod snapshot;
+pub mod surrogate;
 
 pub use engine::{Engine, Inputs, Outputs};
 pub use params::EngineParams;

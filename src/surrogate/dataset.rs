@@ -1,0 +1,150 @@
+//! Training data: cylinder pressure traces at several loads, and the sample matrix built from
+//! them.
+
+/// Where pressure traces come from: the crank-angle cylinder model run to a steady cycle, or
+/// the [`super::synthetic::SyntheticSource`] stand-in for tests.
+///
+/// `load` is a fraction of MCR power (1.0 = 100 %) on the propeller law.
+pub trait PressureSource {
+    /// A name for reports ("synthetic", "cylinder").
+    fn name(&self) -> &str;
+    /// One steady cycle sampled at `n_samples` crank angles evenly spread over [0, 2 pi):
+    /// (phi in rad from TDC, cylinder pressure in Pa, cylinder volume in m^3).
+    fn trace(&self, load: f64, n_samples: usize) -> Result<Vec<(f64, f64, f64)>, String>;
+    /// The operating point at `load`, in SI units, in a fixed order the network is trained on.
+    fn operating_point(&self, load: f64) -> Vec<f64>;
+    /// Names and units of the operating-point values, same order.
+    fn operating_point_names(&self) -> Vec<&'static str>;
+    /// Swept volume of one cylinder (m^3), for IMEP.
+    fn swept_volume(&self) -> f64;
+}
+
+/// One steady cycle at one load.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trace {
+    pub load: f64,
+    pub operating_point: Vec<f64>,
+    pub phi: Vec<f64>,
+    pub pressure: Vec<f64>,
+    pub volume: Vec<f64>,
+}
+
+impl Trace {
+    /// Reads one trace from `source`; rejects empty traces and non-finite or non-positive
+    /// pressures with a message naming the load.
+    pub fn from_source(
+        source: &dyn PressureSource,
+        load: f64,
+        n_samples: usize,
+    ) -> Result<Self, String> {
+        let rows = source.trace(load, n_samples)?;
+        if rows.is_empty() {
+            return Err(format!("{}: empty trace at load {load}", source.name()));
+        }
+        if let Some(r) = rows
+            .iter()
+            .find(|r| !(r.0.is_finite() && r.1.is_finite() && r.1 > 0.0 && r.2.is_finite()))
+        {
+            return Err(format!(
+                "{}: bad sample (phi {}, p {}, V {}) at load {load}",
+                source.name(),
+                r.0,
+                r.1,
+                r.2
+            ));
+        }
+        Ok(Trace {
+            load,
+            operating_point: source.operating_point(load),
+            phi: rows.iter().map(|r| r.0).collect(),
+            pressure: rows.iter().map(|r| r.1).collect(),
+            volume: rows.iter().map(|r| r.2).collect(),
+        })
+    }
+
+    pub fn p_max(&self) -> f64 {
+        self.pressure
+            .iter()
+            .copied()
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+
+    /// Raw network inputs of sample `k` appended to `out`.
+    pub fn push_inputs(&self, k: usize, set: InputSet, out: &mut Vec<f64>) {
+        out.push(self.phi[k]);
+        if set == InputSet::AngleAndOperatingPoint {
+            out.extend_from_slice(&self.operating_point);
+        }
+    }
+
+    /// Raw inputs of all samples, flat.
+    pub fn inputs(&self, set: InputSet) -> Vec<f64> {
+        let mut v = Vec::new();
+        for k in 0..self.phi.len() {
+            self.push_inputs(k, set, &mut v);
+        }
+        v
+    }
+}
+
+/// Traces at each of `loads`.
+pub fn collect(
+    source: &dyn PressureSource,
+    loads: &[f64],
+    n_samples: usize,
+) -> Result<Vec<Trace>, String> {
+    loads
+        .iter()
+        .map(|&l| Trace::from_source(source, l, n_samples))
+        .collect()
+}
+
+/// Which raw inputs a network takes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InputSet {
+    /// Crank angle only (the paper's network, one load).
+    AngleOnly,
+    /// Crank angle then the operating point.
+    AngleAndOperatingPoint,
+}
+
+/// Samples as the trainer takes them: `raw` flat, `n_raw` values per sample.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrainingSet {
+    pub n_raw: usize,
+    pub raw: Vec<f64>,
+    pub pressure: Vec<f64>,
+}
+
+impl TrainingSet {
+    pub fn from_traces(traces: &[Trace], set: InputSet) -> Self {
+        let mut raw = Vec::new();
+        let mut pressure = Vec::new();
+        let mut n_raw = 1;
+        for t in traces {
+            n_raw = match set {
+                InputSet::AngleOnly => 1,
+                InputSet::AngleAndOperatingPoint => 1 + t.operating_point.len(),
+            };
+            raw.extend(t.inputs(set));
+            pressure.extend_from_slice(&t.pressure);
+        }
+        TrainingSet {
+            n_raw,
+            raw,
+            pressure,
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        self.pressure.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.pressure.is_empty()
+    }
+
+    pub fn sample(&self, i: usize) -> &[f64] {
+        &self.raw[i * self.n_raw..(i + 1) * self.n_raw]
+    }
+}
