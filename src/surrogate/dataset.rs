@@ -19,6 +19,42 @@ pub trait PressureSource {
     fn swept_volume(&self) -> f64;
 }
 
+/// A [`PressureSource`] made of closures: the way to plug in a model without a new type, e.g.
+/// the crank-angle cylinder run to a steady cycle at each load.
+pub struct FnSource<T, O>
+where
+    T: Fn(f64, usize) -> Result<Vec<(f64, f64, f64)>, String>,
+    O: Fn(f64) -> Vec<f64>,
+{
+    pub name: String,
+    pub swept_volume: f64,
+    pub operating_point_names: Vec<&'static str>,
+    pub trace: T,
+    pub operating_point: O,
+}
+
+impl<T, O> PressureSource for FnSource<T, O>
+where
+    T: Fn(f64, usize) -> Result<Vec<(f64, f64, f64)>, String>,
+    O: Fn(f64) -> Vec<f64>,
+{
+    fn name(&self) -> &str {
+        &self.name
+    }
+    fn trace(&self, load: f64, n_samples: usize) -> Result<Vec<(f64, f64, f64)>, String> {
+        (self.trace)(load, n_samples)
+    }
+    fn operating_point(&self, load: f64) -> Vec<f64> {
+        (self.operating_point)(load)
+    }
+    fn operating_point_names(&self) -> Vec<&'static str> {
+        self.operating_point_names.clone()
+    }
+    fn swept_volume(&self) -> f64 {
+        self.swept_volume
+    }
+}
+
 /// One steady cycle at one load.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Trace {
@@ -146,5 +182,45 @@ impl TrainingSet {
 
     pub fn sample(&self, i: usize) -> &[f64] {
         &self.raw[i * self.n_raw..(i + 1) * self.n_raw]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn source() -> impl PressureSource {
+        FnSource {
+            name: "test".into(),
+            swept_volume: 1.0,
+            operating_point_names: vec!["load"],
+            trace: |load: f64, n: usize| {
+                if load > 1.0 {
+                    return Ok(vec![(0.0, f64::NAN, 1.0); n]);
+                }
+                Ok((0..n)
+                    .map(|k| (k as f64, 1e5 * (1.0 + load), 1.0 + k as f64))
+                    .collect())
+            },
+            operating_point: |load: f64| vec![load],
+        }
+    }
+
+    #[test]
+    fn training_set_rows_are_angle_then_operating_point() {
+        let traces = collect(&source(), &[0.5, 1.0], 3).unwrap();
+        let set = TrainingSet::from_traces(&traces, InputSet::AngleAndOperatingPoint);
+        assert_eq!((set.n_raw, set.len()), (2, 6));
+        assert_eq!(set.sample(4), &[1.0, 1.0]);
+        assert_eq!(set.pressure[4], 2e5);
+        let one = TrainingSet::from_traces(&traces, InputSet::AngleOnly);
+        assert_eq!((one.n_raw, one.sample(4)), (1, &[1.0][..]));
+    }
+
+    #[test]
+    fn bad_samples_are_errors_naming_the_load() {
+        let e = Trace::from_source(&source(), 1.2, 3).unwrap_err();
+        assert!(e.contains("load 1.2"), "{e}");
+        assert!(Trace::from_source(&source(), 0.5, 0).is_err());
     }
 }

@@ -309,7 +309,9 @@ impl Network {
     }
 
     /// Cylinder pressure (Pa) at `raw` = [crank angle rad, operating point...]. No heap
-    /// allocation; extra inputs are ignored, missing or non-finite ones read as mid-range.
+    /// allocation; extra inputs are ignored, missing or non-finite ones read as mid-range; the
+    /// result is finite and not below zero (check [`Network::extrapolation`] to flag inputs
+    /// outside the training ranges).
     pub fn predict(&self, raw: &[f64]) -> f64 {
         let mut x = [0.0; MAX_FEATURES];
         let nf = self.scaled_features(raw, &mut x);
@@ -319,10 +321,18 @@ impl Network {
             .target
             .to_pressure(self.output_scaling.unscale(y), raw);
         if p.is_finite() {
-            p
+            p.max(0.0)
         } else {
             0.0
         }
+    }
+
+    /// How far `raw` lies outside the training ranges, in scaled units: 0 inside, 0.1 means a
+    /// feature 10 % of its half-range beyond the training data. No heap allocation.
+    pub fn extrapolation(&self, raw: &[f64]) -> f64 {
+        let mut x = [0.0; MAX_FEATURES];
+        let nf = self.scaled_features(raw, &mut x);
+        x[..nf].iter().fold(0.0, |m: f64, v| m.max(v.abs() - 1.0))
     }
 
     /// Predictions for many samples, `raw` flat with `encoding.n_raw` values per sample.
@@ -367,6 +377,26 @@ mod tests {
         }
         assert!((Target::LogRatio(2).from_pressure(3.6e5, &raw)).abs() < 1e-12);
         assert_eq!(Target::from_code(2, 0), None);
+    }
+
+    #[test]
+    fn extrapolation_is_zero_inside_and_grows_outside() {
+        let e = Encoding {
+            n_raw: 2,
+            angle: AngleFeature::Wrapped,
+            target: Target::Pressure,
+        };
+        let mut n = Network::zeros(e, 2).unwrap();
+        n.input_scaling = vec![
+            MinMax { min: -PI, max: PI },
+            MinMax {
+                min: 0.0,
+                max: 10.0,
+            },
+        ];
+        assert_eq!(n.extrapolation(&[0.5, 5.0]), 0.0);
+        assert!((n.extrapolation(&[0.5, 15.0]) - 1.0).abs() < 1e-12);
+        assert!(n.predict(&[0.5, 15.0]) >= 0.0);
     }
 
     #[test]
