@@ -142,13 +142,12 @@ fn mse(net: &Network, s: &Scaled) -> f64 {
     sum / n as f64
 }
 
-/// Transposed Jacobian of the outputs w.r.t. the weights (order w1, b1, w2, b2; one column
-/// per sample, so each sample writes contiguous memory) and residuals y - t.
-fn jacobian_t(net: &Network, s: &Scaled, jt: &mut DMatrix<f64>, e: &mut DVector<f64>) {
+/// Jacobian of the outputs w.r.t. the weights (order w1, b1, w2, b2), one row per sample,
+/// and residuals y - t.
+fn jacobian(net: &Network, s: &Scaled, j: &mut DMatrix<f64>, e: &mut DVector<f64>) {
     let (h, nf) = (net.n_hidden, s.nf);
     for i in 0..s.t.len() {
         let x = &s.x[i * nf..(i + 1) * nf];
-        let mut col = jt.column_mut(i);
         let mut y = net.b2;
         for k in 0..h {
             let row = &net.w1[k * nf..(k + 1) * nf];
@@ -156,14 +155,90 @@ fn jacobian_t(net: &Network, s: &Scaled, jt: &mut DMatrix<f64>, e: &mut DVector<
             let a = z.tanh();
             y += net.w2[k] * a;
             let d = net.w2[k] * (1.0 - a * a);
-            for f in 0..nf {
-                col[k * nf + f] = d * x[f];
+            for (f, xf) in x.iter().enumerate() {
+                j[(i, k * nf + f)] = d * xf;
             }
-            col[h * nf + k] = d;
-            col[h * nf + h + k] = a;
+            j[(i, h * nf + k)] = d;
+            j[(i, h * nf + h + k)] = a;
         }
-        col[h * nf + 2 * h] = 1.0;
+        j[(i, h * nf + 2 * h)] = 1.0;
         e[i] = y - s.t[i];
+    }
+}
+
+/// Dot product in a fixed order: lane l sums the elements k = l (mod 4), the lanes combine as
+/// (l0 + l1) + (l2 + l3), then the tail is added. The same bits on every IEEE-754 machine,
+/// unlike a GEMM that picks its kernel by CPU features.
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        for l in 0..4 {
+            acc[l] += x[l] * y[l];
+        }
+    }
+    let mut sum = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+    for (x, y) in ra.iter().zip(rb) {
+        sum += x * y;
+    }
+    sum
+}
+
+/// Four dot products of `a` with `b[0..4]`, each in exactly [`dot`]'s order (a is read once).
+fn dot4(a: &[f64], b: [&[f64]; 4]) -> [f64; 4] {
+    let mut acc = [[0.0; 4]; 4];
+    let n4 = a.len() / 4 * 4;
+    let mut k = 0;
+    while k < n4 {
+        let x = &a[k..k + 4];
+        for (c, bc) in b.iter().enumerate() {
+            let y = &bc[k..k + 4];
+            for l in 0..4 {
+                acc[c][l] += x[l] * y[l];
+            }
+        }
+        k += 4;
+    }
+    let mut out = [0.0; 4];
+    for c in 0..4 {
+        let mut sum = (acc[c][0] + acc[c][1]) + (acc[c][2] + acc[c][3]);
+        for i in n4..a.len() {
+            sum += a[i] * b[c][i];
+        }
+        out[c] = sum;
+    }
+    out
+}
+
+/// J^T J (upper triangle computed, then mirrored) and J^T e, from J's contiguous columns.
+fn normal_equations(
+    j: &DMatrix<f64>,
+    e: &DVector<f64>,
+    jtj: &mut DMatrix<f64>,
+    g: &mut DVector<f64>,
+) {
+    let (n, p) = (j.nrows(), j.ncols());
+    let data = j.as_slice();
+    let col = |c: usize| &data[c * n..(c + 1) * n];
+    for a in 0..p {
+        let ca = col(a);
+        g[a] = dot(ca, e.as_slice());
+        let mut b = a;
+        while b + 4 <= p {
+            let v = dot4(ca, [col(b), col(b + 1), col(b + 2), col(b + 3)]);
+            for (o, vb) in v.iter().enumerate() {
+                jtj[(a, b + o)] = *vb;
+                jtj[(b + o, a)] = *vb;
+            }
+            b += 4;
+        }
+        while b < p {
+            let v = dot(ca, col(b));
+            jtj[(a, b)] = v;
+            jtj[(b, a)] = v;
+            b += 1;
+        }
     }
 }
 
@@ -197,7 +272,9 @@ pub fn train(
     nguyen_widrow(&mut net, &mut rng);
 
     let (n, p) = (s.t.len(), net.n_params());
-    let mut jt = DMatrix::<f64>::zeros(p, n);
+    let mut j = DMatrix::<f64>::zeros(n, p);
+    let mut jtj = DMatrix::<f64>::zeros(p, p);
+    let mut g = DVector::<f64>::zeros(p);
     let mut e = DVector::<f64>::zeros(n);
     let mut mu = cfg.mu;
     let mut perf = mse(&net, &s);
@@ -211,10 +288,8 @@ pub fn train(
             stop = StopReason::Goal;
             break;
         }
-        jacobian_t(&net, &s, &mut jt, &mut e);
-        // J^T J through the general product (blocked GEMM), several times faster than tr_mul
-        let jtj = &jt * jt.transpose();
-        let g = &jt * &e;
+        jacobian(&net, &s, &mut j, &mut e);
+        normal_equations(&j, &e, &mut jtj, &mut g);
         if g.amax() < cfg.min_grad {
             stop = StopReason::MinGradient;
             break;
@@ -261,4 +336,37 @@ pub fn train(
             history,
         },
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dot4_matches_dot_bit_for_bit() {
+        let a: Vec<f64> = (0..23).map(|k| (k as f64 * 0.37).sin()).collect();
+        let bs: Vec<Vec<f64>> = (0..4)
+            .map(|c| {
+                (0..23)
+                    .map(|k| (k as f64 * 0.11 + c as f64).cos())
+                    .collect()
+            })
+            .collect();
+        let v = dot4(&a, [&bs[0], &bs[1], &bs[2], &bs[3]]);
+        for c in 0..4 {
+            assert_eq!(v[c].to_bits(), dot(&a, &bs[c]).to_bits());
+            let naive: f64 = a.iter().zip(&bs[c]).map(|(x, y)| x * y).sum();
+            assert!((v[c] - naive).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn normal_equations_match_nalgebra() {
+        let j = DMatrix::from_fn(37, 9, |i, k| ((i * 7 + k * 3) as f64 * 0.1).sin());
+        let e = DVector::from_fn(37, |i, _| (i as f64 * 0.3).cos());
+        let (mut jtj, mut g) = (DMatrix::zeros(9, 9), DVector::zeros(9));
+        normal_equations(&j, &e, &mut jtj, &mut g);
+        assert!((&jtj - j.tr_mul(&j)).amax() < 1e-12);
+        assert!((&g - j.tr_mul(&e)).amax() < 1e-12);
+    }
 }
