@@ -74,8 +74,18 @@ impl Trace {
         n_samples: usize,
     ) -> Result<Self, String> {
         let rows = source.trace(load, n_samples)?;
-        if rows.is_empty() {
-            return Err(format!("{}: empty trace at load {load}", source.name()));
+        if rows.is_empty() || rows.len() != n_samples {
+            return Err(format!(
+                "{}: trace at load {load} has {} samples, {n_samples} asked for",
+                source.name(),
+                rows.len()
+            ));
+        }
+        if rows.windows(2).any(|w| w[1].0 <= w[0].0) {
+            return Err(format!(
+                "{}: crank angles not increasing at load {load}",
+                source.name()
+            ));
         }
         if let Some(r) = rows
             .iter()
@@ -196,7 +206,10 @@ mod tests {
             operating_point_names: vec!["load"],
             trace: |load: f64, n: usize| {
                 if load > 1.0 {
-                    return Ok(vec![(0.0, f64::NAN, 1.0); n]);
+                    return Ok((0..n).map(|k| (k as f64, f64::NAN, 1.0)).collect());
+                }
+                if load < 0.1 {
+                    return Ok(vec![(0.0, 1e5, 1.0); n]);
                 }
                 Ok((0..n)
                     .map(|k| (k as f64, 1e5 * (1.0 + load), 1.0 + k as f64))
@@ -220,7 +233,9 @@ mod tests {
     #[test]
     fn bad_samples_are_errors_naming_the_load() {
         let e = Trace::from_source(&source(), 1.2, 3).unwrap_err();
-        assert!(e.contains("load 1.2"), "{e}");
+        assert!(e.contains("bad sample") && e.contains("load 1.2"), "{e}");
+        let e = Trace::from_source(&source(), 0.05, 3).unwrap_err();
+        assert!(e.contains("not increasing"), "{e}");
         assert!(Trace::from_source(&source(), 0.5, 0).is_err());
     }
 }
