@@ -20,6 +20,7 @@ pub mod receiver;
 pub mod shaft;
 pub mod snapshot;
 pub mod steady;
+pub mod surrogate;
 pub mod turbine;
 pub mod turbocharger;
 
