@@ -254,7 +254,30 @@ impl Engine {
     /// external load). With the governor on, the setpoint is the initial speed and `fuel_index`
     /// stays 1.0 (the upper limit); with it off, `fuel_index` is set to the steady rack.
     pub fn new(params: EngineParams) -> Engine {
-        let mut e = Engine {
+        let mut e = Engine::new_unsettled(params);
+        let speed = e.params.initial_speed;
+        e.settle_at(speed);
+        e
+    }
+
+    /// Rebuild the state from the (possibly changed) parameters, keeping the inputs and time:
+    /// steady at `params.initial_speed` under the current external load torque; the inputs are
+    /// then restored as they were (so a governor setpoint elsewhere moves the engine from there).
+    pub fn reinitialize(&mut self) {
+        let inputs = self.inputs;
+        let time = self.time;
+        let mut e = Engine::new_unsettled(self.params.clone());
+        e.inputs = inputs;
+        let speed = e.params.initial_speed;
+        e.settle_at(speed);
+        e.inputs = inputs;
+        e.time = time;
+        e.refresh_outputs();
+        *self = e;
+    }
+
+    fn new_unsettled(params: EngineParams) -> Engine {
+        Engine {
             params,
             inputs: Inputs::default(),
             time: 0.0,
@@ -262,20 +285,7 @@ impl Engine {
             blower_on: false,
             overspeed_trip: false,
             outputs: Outputs::default(),
-        };
-        let speed = e.params.initial_speed;
-        e.settle_at(speed);
-        e
-    }
-
-    /// Rebuild the state from the (possibly changed) parameters, keeping the inputs and time.
-    pub fn reinitialize(&mut self) {
-        let inputs = self.inputs;
-        let time = self.time;
-        *self = Engine::new(self.params.clone());
-        self.inputs = inputs;
-        self.time = time;
-        self.refresh_outputs();
+        }
     }
 
     /// Advance by `dt` seconds (any dt > 0) with fixed internal sub-steps of `SUB_STEP` plus a

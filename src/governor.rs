@@ -19,8 +19,8 @@ pub struct GovernorPoint {
 
 /// Upper rack limit of the scavenge-pressure limiter: fuel for alpha = SCAV_LIMIT_ALPHA.
 #[inline]
-pub fn scavenge_limit(p_im: f64, t_im: f64) -> f64 {
-    let fuel = air_per_cycle(p_im, t_im) / (L0 * PHI_S * SCAV_LIMIT_ALPHA);
+pub fn scavenge_limit(omega: f64, p_im: f64, t_im: f64) -> f64 {
+    let fuel = air_per_cycle(omega, p_im, t_im) / (L0 * PHI_S * SCAV_LIMIT_ALPHA);
     (fuel / FUEL_PER_CYCLE_REF).max(SCAV_LIMIT_FLOOR)
 }
 
@@ -54,7 +54,7 @@ pub fn governor(
         };
     }
     let upper = fuel_index
-        .min(scavenge_limit(p_im, t_im))
+        .min(scavenge_limit(omega, p_im, t_im))
         .min(torque_limit(omega));
     let r = u.clamp(0.0, upper);
     GovernorPoint {
@@ -107,7 +107,9 @@ mod tests {
             310.0,
             false,
         );
-        assert!((g.rack - scavenge_limit(1.2e5, 310.0)).abs() < 1e-12 && g.rack < 1.0);
+        assert!(
+            (g.rack - scavenge_limit(0.9 * MCR_SPEED, 1.2e5, 310.0)).abs() < 1e-12 && g.rack < 1.0
+        );
         // Trip cuts the fuel, even with the governor off.
         assert_eq!(
             governor(false, 6.0, 2.0, 0.0, 0.0, 0.0, 1.0, 1e5, 300.0, true).rack,

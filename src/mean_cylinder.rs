@@ -26,10 +26,16 @@ pub struct CylinderPoint {
     pub exhaust_temperature: f64,
 }
 
-/// Air per cylinder per cycle, kg: eta_v p_im Vd / (R T_im), the speed-free part of (1).
+/// Volumetric (delivery) coefficient eta_v of (1) at shaft speed `omega`.
 #[inline]
-pub fn air_per_cycle(p_im: f64, t_im: f64) -> f64 {
-    ETA_V * p_im * VD / (R_AIR * t_im)
+pub fn eta_v(omega: f64) -> f64 {
+    ETA_V * (1.0 + ETA_V_SLOPE * (1.0 - omega.max(0.0) / MCR_SPEED)).max(0.0)
+}
+
+/// Air per cylinder per cycle, kg: eta_v p_im Vd / (R T_im), (1) without the cycle rate.
+#[inline]
+pub fn air_per_cycle(omega: f64, p_im: f64, t_im: f64) -> f64 {
+    eta_v(omega) * p_im * VD / (R_AIR * t_im)
 }
 
 /// Combustion share 0..1 by speed: no ignition below IGNITION_SPEED.
@@ -50,7 +56,7 @@ pub fn cylinders(omega: f64, rack: f64, p_im: f64, t_im: f64) -> CylinderPoint {
     let n = omega * 30.0 / PI;
     // Cycles per second of all cylinders: N_cyl n / (60 Nst).
     let cycles = N_CYL * n / (60.0 * NST);
-    let air_cyc = air_per_cycle(p_im, t_im);
+    let air_cyc = air_per_cycle(omega, p_im, t_im);
     let fuel_cyc = rack.max(0.0) * FUEL_PER_CYCLE_REF * ignition(omega);
     // 1/alpha of (3), defined with no fuel.
     let inv_alpha = fuel_cyc * L0 * PHI_S / air_cyc;

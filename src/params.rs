@@ -39,6 +39,10 @@ pub const FUEL_PER_CYCLE_REF: f64 = 0.05585;
 /// all air passed through the ports, part of which blows through. Calibrated to ~8.7 kg/kWh
 /// exhaust gas at MCR (MAN B&W project guide figure for the S60MC: 8.5-9 kg/kWh).
 pub const ETA_V: f64 = 1.08;
+/// Rise of eta_v at lower speed: the scavenge ports stay open longer in time, so more air
+/// passes per cycle for the same pressure drop (MAN B&W part-load data show 9.5-10 kg/kWh of
+/// air at 50 % load against ~8.7 at MCR). eta_v = ETA_V (1 + ETA_V_SLOPE (1 - n / 105 rpm)).
+pub const ETA_V_SLOPE: f64 = 0.6;
 /// Scavenging coefficient phi_s of (3): air through the ports / air kept for combustion.
 /// 1.55 (trapping efficiency ~0.65, typical of uniflow scavenging) gives alpha ~2.2 at MCR.
 pub const PHI_S: f64 = 1.55;

@@ -9,7 +9,7 @@
 
 use crate::engine::{Engine, RackMode, State, SUB_STEP};
 use crate::params::*;
-use crate::{friction, mean_cylinder, propeller};
+use crate::{friction, governor, mean_cylinder, propeller};
 
 /// How a settle ended.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -20,6 +20,10 @@ pub struct SettleReport {
     pub time: f64,
     /// Converged (rack and air path steady to tight tolerances).
     pub converged: bool,
+    /// The rack is one the governor can give (within the rack, torque and scavenge-pressure
+    /// limits, and with the governor on not above the fuel index input as it was): otherwise
+    /// the state is a steady state of the air path at that rack, not one the engine can hold.
+    pub within_limits: bool,
 }
 
 /// Longest settling time, s (the TC at low load has time constants of ~5-10 s).
@@ -40,7 +44,10 @@ impl Engine {
         let p_a = self.params.ambient_pressure;
         let t_a = self.params.ambient_temperature;
         let nu = speed / MCR_SPEED;
-        // First guess from the propeller law scaling of the rated point.
+        let firing = mean_cylinder::ignition(speed) > 0.0;
+        let fuel_index_in = self.inputs.fuel_index;
+        // First guess from the propeller law scaling of the rated point (ambient when not firing).
+        let nu = if firing { nu } else { 0.0 };
         *self.state_mut() = State {
             omega: speed,
             theta: self.state().theta,
@@ -55,7 +62,6 @@ impl Engine {
         let mut rack = nu;
         let mut converged = false;
         let mut t = 0.0;
-        let firing = mean_cylinder::ignition(speed) > 0.0;
         if !firing {
             rack = 0.0;
         }
@@ -97,12 +103,19 @@ impl Engine {
         if !self.params.governor_enabled || self.inputs.fuel_index < rack {
             self.inputs.fuel_index = rack.min(RACK_MAX);
         }
-        let (_, a) = self.derivatives(self.state(), RackMode::HoldSpeed(rack));
+        let x = *self.state();
+        let (_, a) = self.derivatives(&x, RackMode::HoldSpeed(rack));
         self.write_outputs(&a);
+        let limit = governor::scavenge_limit(speed, x.p_im, x.t_im)
+            .min(governor::torque_limit(speed))
+            .min(RACK_MAX);
+        let within_limits = rack <= limit + 1e-9
+            && (!self.params.governor_enabled || rack <= fuel_index_in.max(0.0) + 1e-9);
         SettleReport {
             rack,
             time: t,
             converged,
+            within_limits,
         }
     }
 }

@@ -10,6 +10,7 @@ fn at(load: f64) -> Outputs {
     let n = 105.0 * load.cbrt();
     let (e, r) = steady_state(&EngineParams::default(), n * RPM);
     assert!(r.converged, "no steady state at {load}: {r:?}");
+    assert!(r.within_limits, "governor limits bind at {load}: {r:?}");
     *e.outputs()
 }
 

@@ -137,3 +137,57 @@ fn overload_stops_the_engine_cleanly() {
     e.step(100.0);
     assert!(finite(e.outputs()));
 }
+
+/// Governor off, no load: the engine runs away, the overspeed protection cuts the fuel at
+/// 107 % and gives it back below 100 %.
+#[test]
+fn overspeed_trip_cuts_and_resets() {
+    let params = EngineParams {
+        governor_enabled: false,
+        propeller_law_load: false,
+        ..EngineParams::default()
+    };
+    let mut e = Engine::new(params);
+    e.inputs.fuel_index = 0.6;
+    let (mut tripped, mut reset, mut peak) = (false, false, 0.0f64);
+    let mut was_tripped = false;
+    for _ in 0..(60.0 / 0.01) as usize {
+        e.step(0.01);
+        let o = e.outputs();
+        assert!(finite(o));
+        peak = peak.max(o.shaft_speed);
+        if o.overspeed_trip {
+            tripped = true;
+            assert_eq!(o.fuel_index_actual, 0.0);
+            assert_eq!(o.fuel_mass_flow, 0.0);
+        } else if was_tripped {
+            // Just reset: the speed has fallen below 100 %.
+            reset = true;
+            assert!(
+                o.shaft_speed < MCR_SPEED,
+                "reset at {} rpm",
+                o.shaft_speed / RPM
+            );
+        }
+        was_tripped = o.overspeed_trip;
+    }
+    assert!(tripped && reset);
+    assert!(peak < OVERSPEED_TRIP + 0.2 * RPM, "peak {} rpm", peak / RPM);
+}
+
+/// reinitialize keeps inputs and time and rebuilds a steady state from changed parameters.
+#[test]
+fn reinitialize_after_parameter_change() {
+    let mut e = Engine::new(EngineParams::default());
+    e.step(3.0);
+    e.inputs.speed_setpoint = 83.3 * RPM;
+    e.params.initial_speed = 83.3 * RPM;
+    e.params.ambient_temperature = 308.15;
+    e.reinitialize();
+    assert_eq!(e.time(), 3.0);
+    assert_eq!(e.inputs.speed_setpoint, 83.3 * RPM);
+    let p0 = e.outputs().scavenge_pressure;
+    e.step(30.0);
+    assert!((e.outputs().shaft_speed / RPM - 83.3).abs() < 0.05);
+    assert!((e.outputs().scavenge_pressure - p0).abs() < 500.0);
+}

@@ -48,7 +48,11 @@ fn main() {
             o.exhaust_gas_flow * 3600.0 / kw.max(1e-9),
             o.exhaust_receiver_pressure / 1e5,
             if o.blower_on { "on" } else { "off" },
-            if r.converged { "yes" } else { "no" },
+            match (r.converged, r.within_limits) {
+                (true, true) => "yes",
+                (true, false) => "limit",
+                _ => "no",
+            },
         );
         if std::env::var_os("STEADY_VERBOSE").is_some() {
             println!("      {o:?}");
