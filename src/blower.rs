@@ -5,11 +5,14 @@
 
 use crate::params::*;
 
-/// New on/off state from the scavenge pressure `p_im` and ambient `p_a`.
+/// New on/off state from the scavenge pressure `p_im`, ambient `p_a` and shaft speed `omega`.
+/// The blowers run only with the engine turning (their start signal comes with the engine's).
 #[inline]
-pub fn switch(on: bool, p_im: f64, p_a: f64) -> bool {
+pub fn switch(on: bool, p_im: f64, p_a: f64, omega: f64) -> bool {
     let gauge = p_im - p_a;
-    if on {
+    if omega < BLOWER_MIN_SPEED {
+        false
+    } else if on {
         gauge <= BLOWER_OFF_ABOVE
     } else {
         gauge < BLOWER_ON_BELOW
@@ -39,10 +42,12 @@ mod tests {
     #[test]
     fn hysteresis_and_characteristic() {
         let pa = 1.0e5;
-        assert!(switch(false, pa + 0.5e5, pa));
-        assert!(!switch(false, pa + 0.6e5, pa));
-        assert!(switch(true, pa + 0.6e5, pa));
-        assert!(!switch(true, pa + 0.71e5, pa));
+        let w = 5.0;
+        assert!(switch(false, pa + 0.5e5, pa, w));
+        assert!(!switch(false, pa + 0.6e5, pa, w));
+        assert!(switch(true, pa + 0.6e5, pa, w));
+        assert!(!switch(true, pa + 0.71e5, pa, w));
+        assert!(!switch(true, pa, pa, 0.0));
         assert_eq!(pressure_rise(true, 0.0), BLOWER_SHUTOFF);
         assert_eq!(pressure_rise(true, 2.0 * BLOWER_FLOW_MAX), 0.0);
         assert_eq!(pressure_rise(false, 1.0), 0.0);

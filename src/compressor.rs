@@ -43,9 +43,22 @@ pub fn corrected_speed(omega_tc: f64, t_in: f64) -> f64 {
     omega_tc.max(0.0) / TC_SPEED_REF * (MAP_T_REF / t_in).sqrt()
 }
 
-/// The map at corrected speed `nu` and head `h`, inlet `p_in`, `t_in`.
+/// The map at corrected speed `nu` and head `h`, inlet `p_in`, `t_in`. Below NU_FLOOR the
+/// speed line of NU_FLOOR is shifted down so that a stopped wheel passes no air at pi = 1 and
+/// only lets air be sucked through it (pi < 1): m(nu, h) = m(NU_FLOOR, h) - (1 - nu/NU_FLOOR)
+/// m(NU_FLOOR, 0), never negative.
 pub fn map(nu: f64, h: f64, p_in: f64, t_in: f64) -> MapPoint {
-    let nu = nu.max(NU_FLOOR);
+    let nu = nu.max(0.0);
+    if nu >= NU_FLOOR {
+        return map_above_floor(nu, h, p_in, t_in);
+    }
+    let mut p = map_above_floor(NU_FLOOR, h, p_in, t_in);
+    let zero_head = map_above_floor(NU_FLOOR, 0.0, p_in, t_in).mass_flow;
+    p.mass_flow = (p.mass_flow - (1.0 - nu / NU_FLOOR) * zero_head).max(0.0);
+    p
+}
+
+fn map_above_floor(nu: f64, h: f64, p_in: f64, t_in: f64) -> MapPoint {
     let h_max = nu * nu * MAP_H_MAX;
     let h_surge = h_max * (1.0 - MAP_X_SURGE.powi(4));
     let (m_corr, x, surge) = if h <= h_surge {
@@ -159,6 +172,10 @@ mod tests {
         let above = map(nu, h_s * (1.0 + 1e-7), MAP_P_REF, MAP_T_REF);
         assert!(!below.surge && above.surge);
         assert!((below.mass_flow - above.mass_flow).abs() < 1e-3);
+        // A stopped wheel passes nothing at pi = 1, lets air be sucked through at pi < 1.
+        assert_eq!(map(0.0, 0.0, MAP_P_REF, MAP_T_REF).mass_flow, 0.0);
+        assert!(map(0.0, -0.01, MAP_P_REF, MAP_T_REF).mass_flow > 0.0);
+        assert!(map(0.05, 0.0, MAP_P_REF, MAP_T_REF).mass_flow > 0.0);
         let far = map(nu, 10.0, MAP_P_REF, MAP_T_REF);
         assert!(far.surge && far.mass_flow == 0.0 && far.efficiency.is_finite());
         // The surge line moves to higher flow and pressure ratio with speed.

@@ -334,7 +334,12 @@ impl Engine {
         x = x.axpy(h / 6.0, &k4);
         x.guard();
         self.x = x;
-        self.blower_on = blower::switch(self.blower_on, x.p_im, self.params.ambient_pressure);
+        self.blower_on = blower::switch(
+            self.blower_on,
+            x.p_im,
+            self.params.ambient_pressure,
+            x.omega,
+        );
         self.overspeed_trip = governor::overspeed(self.overspeed_trip, x.omega);
     }
 

@@ -162,6 +162,8 @@ pub const BLOWER_OFF_ABOVE: f64 = 0.70e5;
 /// off and on again for ever.
 pub const BLOWER_FLOW_MAX: f64 = 10.0;
 pub const BLOWER_SHUTOFF: f64 = 0.2e5;
+/// The blowers stop with the engine: below this shaft speed they are off.
+pub const BLOWER_MIN_SPEED: f64 = 5.0 * PI / 30.0;
 /// Blower isentropic efficiency (outlet temperature).
 pub const BLOWER_EFF: f64 = 0.7;
 

@@ -9,7 +9,7 @@
 
 use crate::engine::{Engine, RackMode, State, SUB_STEP};
 use crate::params::*;
-use crate::{friction, governor, mean_cylinder, propeller};
+use crate::{blower, friction, governor, mean_cylinder, propeller};
 
 /// How a settle ended.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -53,12 +53,13 @@ impl Engine {
             theta: self.state().theta,
             omega_tc: TC_SPEED_REF * nu.powf(1.4),
             p_im: p_a + 2.6e5 * nu.powi(3),
-            t_im: 313.0,
+            t_im: if firing { 313.0 } else { t_a },
             p_em: p_a + 2.4e5 * nu.powi(3),
             t_em: t_a + 360.0 * nu,
             gov_integral: 0.0,
         };
-        self.set_blower(self.state().p_im - p_a < BLOWER_OFF_ABOVE);
+        let x0 = *self.state();
+        self.set_blower(blower::switch(false, x0.p_im, p_a, speed));
         let mut rack = nu;
         let mut converged = false;
         let mut t = 0.0;

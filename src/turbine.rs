@@ -40,21 +40,22 @@ fn psi_subcritical(x: f64, k: f64) -> (f64, f64) {
     (arg.sqrt(), e1)
 }
 
-/// Flow function psi (11), (12) of x = p_b/p_em, and x^((k-1)/k).
+/// Flow function psi (11), (12) of x = p_b/p_em, and x^((k-1)/k). The choke test and psi_max
+/// share ln(2/(k+1)) with the subcritical branch: two ln, two exp, one sqrt in all.
 pub fn flow_function(x: f64, k: f64) -> (f64, f64) {
-    let x_crit = (2.0 / (k + 1.0)).powf(k / (k - 1.0));
-    if x <= x_crit {
-        // Choked (12).
-        let psi_max = (2.0 / (k + 1.0)).powf(1.0 / (k - 1.0)) * (2.0 * k / (k + 1.0)).sqrt();
-        let e1 = ((k - 1.0) / k * x.max(1e-6).ln()).exp();
-        (psi_max, e1)
+    let l_crit = (2.0 / (k + 1.0)).ln();
+    let lx = x.max(1e-6).ln();
+    if lx <= k / (k - 1.0) * l_crit {
+        // Choked (12): x below (2/(k+1))^(k/(k-1)).
+        let psi_max = (l_crit / (k - 1.0)).exp() * (2.0 * k / (k + 1.0)).sqrt();
+        (psi_max, ((k - 1.0) / k * lx).exp())
     } else if x < 1.0 - LINEAR_BAND {
         psi_subcritical(x, k)
     } else {
         let (psi_b, _) = psi_subcritical(1.0 - LINEAR_BAND, k);
         let psi = (psi_b * (1.0 - x) / LINEAR_BAND).max(-psi_b);
         // Isentropic temperature ratio, never above 1 (no work taken from back flow).
-        let e1 = ((k - 1.0) / k * x.min(1.0).ln()).exp();
+        let e1 = ((k - 1.0) / k * lx.min(0.0)).exp();
         (psi, e1)
     }
 }
