@@ -12,8 +12,10 @@
 //! high-pressure turbocharger compressors, and keeps the two-stroke's operating line
 //! (m ~ p_im n) some 25-35 % right of it at every load. The speed lines are flat near the
 //! peak and steep towards choke, like a real centrifugal map. Left of the surge line the flow
-//! continues linearly with the surge-point slope down to zero: defined and monotone, and
-//! flagged as surge.
+//! continues linearly with the surge-point slope through zero into a bounded back flow
+//! (MAP_REVERSE_FLOW, the mean of a deep-surge cycle that blows the receiver down): defined
+//! and monotone, and flagged as surge. A wheel at very low or no flow still absorbs churning
+//! power (`churning_power`), so a surging or idling rotor runs down.
 
 use crate::params::*;
 
@@ -43,18 +45,30 @@ pub fn corrected_speed(omega_tc: f64, t_in: f64) -> f64 {
     omega_tc.max(0.0) / TC_SPEED_REF * (MAP_T_REF / t_in).sqrt()
 }
 
-/// The map at corrected speed `nu` and head `h`, inlet `p_in`, `t_in`. Below NU_FLOOR the
-/// speed line of NU_FLOOR is shifted down so that a stopped wheel passes no air at pi = 1 and
-/// only lets air be sucked through it (pi < 1): m(nu, h) = m(NU_FLOOR, h) - (1 - nu/NU_FLOOR)
-/// m(NU_FLOOR, 0), never negative.
+/// The map at corrected speed `nu` and head `h`, inlet `p_in`, `t_in`.
+///
+/// * h >= 0, nu >= NU_FLOOR: the speed lines above.
+/// * h >= 0, nu < NU_FLOOR: the NU_FLOOR line shifted down so that a stopped wheel passes no
+///   air at pi = 1 and lets a pressurised receiver blow back (bounded):
+///   m(nu, h) = m(NU_FLOOR, h) - (1 - nu/NU_FLOOR) m(NU_FLOOR, 0).
+/// * h < 0 (pi < 1, the engine sucks through the compressor, e.g. at a start with the rotor
+///   still at rest): a linear resistance m = m(nu, 0) + MAP_SUCTION_SLOPE (-h). Its slope
+///   (~6 kg/s per 0.05 bar) is as open as the RK4 sub-step allows for the scavenge receiver
+///   (|lambda h| ~ 1).
 pub fn map(nu: f64, h: f64, p_in: f64, t_in: f64) -> MapPoint {
+    if h < 0.0 {
+        let mut p = map(nu, 0.0, p_in, t_in);
+        let flow_scale = (p_in / MAP_P_REF) * (MAP_T_REF / t_in).sqrt();
+        p.mass_flow += MAP_SUCTION_SLOPE * (-h) * flow_scale;
+        return p;
+    }
     let nu = nu.max(0.0);
     if nu >= NU_FLOOR {
         return map_above_floor(nu, h, p_in, t_in);
     }
     let mut p = map_above_floor(NU_FLOOR, h, p_in, t_in);
     let zero_head = map_above_floor(NU_FLOOR, 0.0, p_in, t_in).mass_flow;
-    p.mass_flow = (p.mass_flow - (1.0 - nu / NU_FLOOR) * zero_head).max(0.0);
+    p.mass_flow = (p.mass_flow - (1.0 - nu / NU_FLOOR) * zero_head).max(-MAP_REVERSE_FLOW);
     p
 }
 
@@ -68,7 +82,11 @@ fn map_above_floor(nu: f64, h: f64, p_in: f64, t_in: f64) -> MapPoint {
         // dm/dh at the surge point: m = nu^2 (M_PEAK + M_SPAN x), dx/dh = -1/(4 h_max x^3).
         let slope = -nu * nu * MAP_M_SPAN / (4.0 * h_max * MAP_X_SURGE.powi(3));
         let m_s = nu * nu * (MAP_M_PEAK + MAP_M_SPAN * MAP_X_SURGE);
-        ((m_s + slope * (h - h_surge)).max(0.0), MAP_X_SURGE, true)
+        (
+            (m_s + slope * (h - h_surge)).max(-MAP_REVERSE_FLOW),
+            MAP_X_SURGE,
+            true,
+        )
     };
     let dx = x.min(1.0) - ETA_C_X_OPT;
     let dn = nu - ETA_C_NU_OPT;
@@ -93,19 +111,25 @@ pub fn outlet_temperature(t_in: f64, h: f64, eta: f64) -> f64 {
 }
 
 /// Absorbed power, W: m cp T_a h / eta (9) times omega_tc; negative when turbining (h < 0).
+/// Never below the churning power of the wheel at speed `nu` (back flow, surge, zero flow).
 #[inline]
-pub fn power(mass_flow: f64, cp: f64, t_in: f64, h: f64, eta: f64) -> f64 {
-    if h >= 0.0 {
+pub fn power(mass_flow: f64, cp: f64, t_in: f64, h: f64, eta: f64, nu: f64) -> f64 {
+    let p = if mass_flow <= 0.0 {
+        0.0
+    } else if h >= 0.0 {
         mass_flow * cp * t_in * h / eta
     } else {
         mass_flow * cp * t_in * h * eta
-    }
+    };
+    p.max(churning_power(nu))
 }
 
-/// Absorbed torque (9), N·m, with the rotor speed floored (no division by zero at standstill).
+/// Disk friction and churning of a wheel with no through-flow, W: ~ speed^3, 5 % of the rated
+/// compressor power at nu = 1 (typical zero-flow power of centrifugal compressors).
 #[inline]
-pub fn torque(power: f64, omega_tc: f64) -> f64 {
-    power / omega_tc.max(TC_SPEED_FLOOR)
+pub fn churning_power(nu: f64) -> f64 {
+    let nu = nu.max(0.0);
+    MAP_CHURNING_POWER * nu * nu * nu
 }
 
 #[cfg(test)]
@@ -127,10 +151,10 @@ mod tests {
             let h_max = nu * nu * MAP_H_MAX;
             let mut prev: Option<(f64, f64)> = None;
             for j in 0..1000 {
-                let h = h_max * (-0.5 + 1.5 * j as f64 / 1000.0);
+                let h = h_max * (1.2 * j as f64 / 1000.0);
                 let m = map(nu, h, MAP_P_REF, MAP_T_REF).mass_flow;
-                assert!(m.is_finite() && m >= 0.0);
-                if m == 0.0 {
+                assert!(m.is_finite() && m >= -MAP_REVERSE_FLOW);
+                if m == -MAP_REVERSE_FLOW {
                     break;
                 }
                 if let Some((m_prev, d_prev)) = prev {
@@ -154,7 +178,7 @@ mod tests {
     fn flow_rises_with_speed_at_fixed_pressure_ratio() {
         for j in 0..30 {
             let pi = 1.0 + 0.1 * j as f64;
-            let mut last = -1.0;
+            let mut last = -MAP_REVERSE_FLOW;
             for i in 1..=12 {
                 let m = flow(0.1 * i as f64, pi).mass_flow;
                 assert!(m >= last, "pi {pi}, nu {}", 0.1 * i as f64);
@@ -172,12 +196,18 @@ mod tests {
         let above = map(nu, h_s * (1.0 + 1e-7), MAP_P_REF, MAP_T_REF);
         assert!(!below.surge && above.surge);
         assert!((below.mass_flow - above.mass_flow).abs() < 1e-3);
-        // A stopped wheel passes nothing at pi = 1, lets air be sucked through at pi < 1.
+        // A stopped wheel passes nothing at pi = 1, lets air be sucked through at pi < 1
+        // (several kg/s at 0.05 bar), monotone in the suction too.
         assert_eq!(map(0.0, 0.0, MAP_P_REF, MAP_T_REF).mass_flow, 0.0);
-        assert!(map(0.0, -0.01, MAP_P_REF, MAP_T_REF).mass_flow > 0.0);
+        let suck = map(0.0, head(0.95, MU), MAP_P_REF, MAP_T_REF).mass_flow;
+        assert!(suck > 4.0 && suck < 15.0, "{suck}");
+        assert!(map(0.0, head(0.9, MU), MAP_P_REF, MAP_T_REF).mass_flow > suck);
+        assert!(map(1.0, head(0.95, MU), MAP_P_REF, MAP_T_REF).mass_flow > suck);
         assert!(map(0.05, 0.0, MAP_P_REF, MAP_T_REF).mass_flow > 0.0);
         let far = map(nu, 10.0, MAP_P_REF, MAP_T_REF);
-        assert!(far.surge && far.mass_flow == 0.0 && far.efficiency.is_finite());
+        assert!(far.surge && far.mass_flow == -MAP_REVERSE_FLOW && far.efficiency.is_finite());
+        // Even with no or back flow the wheel absorbs power.
+        assert!(power(far.mass_flow, 1005.0, 298.0, 10.0, far.efficiency, nu) > 0.0);
         // The surge line moves to higher flow and pressure ratio with speed.
         let s = |nu: f64| {
             let h = nu * nu * h_s;
@@ -220,6 +250,6 @@ mod tests {
         }
         let t = outlet_temperature(298.0, head(3.6, MU), 0.85);
         assert!(t > 440.0 && t < 470.0, "T_tc {t}");
-        assert!(torque(1.0e6, 0.0).is_finite());
+        assert!(power(1.0, 1005.0, 298.0, 0.4, 0.8, 0.0).is_finite());
     }
 }

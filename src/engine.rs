@@ -395,32 +395,26 @@ impl Engine {
         let m_out = cyl.air_flow + cyl.fuel_flow;
 
         // Compressor (8), (9), intercooler (15)-(17) and blowers in series:
-        // p_s = p_im + dp_cooler(m_c) - dp_blower(m_c). The implicit loop is closed by two
-        // fixed-point passes from the cylinder air flow; the map is steep (dm/dpi ~ -8 kg/s)
-        // and the cooler drop and blower rise small, so each pass contracts the error >5x.
+        // p_s = p_im + dp_cooler - dp_blower. The cooler drop and the blower rise are taken at
+        // the cylinder air flow, which equals the compressor flow in the mean; in a transient
+        // they differ by the receiver's filling rate, which moves the (<= 3 kPa) cooler drop by
+        // a few hundred Pa at most. This keeps the compressor explicit: one map evaluation and
+        // no algebraic loop (which does not converge by fixed point in the suction branch).
         let air_in = gas::air(t_a);
         let mu = air_in.r / air_in.cp;
         let nu = compressor::corrected_speed(omega_tc, t_a);
         let rho = p_im / (gas::R_AIR * t_im);
-        let mut m_c = cyl.air_flow;
-        let mut point = compressor::map(nu, 0.0, p_a, t_a);
-        let mut h = 0.0;
-        let mut pi_c = 1.0;
-        let mut dp_cooler = 0.0;
-        let mut dp_blower = 0.0;
-        for _ in 0..2 {
-            dp_cooler = intercooler::pressure_drop(m_c, rho);
-            dp_blower = blower::pressure_rise(self.blower_on, m_c);
-            pi_c = (p_im + dp_cooler - dp_blower) / p_a;
-            h = compressor::head(pi_c, mu);
-            point = compressor::map(nu, h, p_a, t_a);
-            m_c = point.mass_flow;
-        }
+        let dp_cooler = intercooler::pressure_drop(cyl.air_flow, rho);
+        let dp_blower = blower::pressure_rise(self.blower_on, cyl.air_flow);
+        let pi_c = (p_im + dp_cooler - dp_blower) / p_a;
+        let h = compressor::head(pi_c, mu);
+        let point = compressor::map(nu, h, p_a, t_a);
+        let m_c = point.mass_flow;
         let eta_c = point.efficiency;
         let t_tc = compressor::outlet_temperature(t_a, h, eta_c);
         let t_s = intercooler::outlet_temperature(t_tc, p.cooling_water_temperature)
             + blower::temperature_rise(dp_blower, rho, air_in.cp);
-        let p_c = compressor::power(m_c, air_in.cp, t_a, h, eta_c);
+        let p_c = compressor::power(m_c, air_in.cp, t_a, h, eta_c, nu);
 
         // Turbine (10)-(13); back pressure rises with the square of the exhaust flow.
         let exh = gas::exhaust(t_em, cyl.exhaust_phi);
@@ -428,7 +422,7 @@ impl Engine {
         let turb = turbine::turbine(p_em, t_em, exh.r, exh.cp, exh.k, p_b, omega_tc);
 
         // Rotor (14).
-        let d_omega_tc = turbocharger::acceleration(turb.power, p_c, omega_tc);
+        let d_omega_tc = turbocharger::acceleration(turb.torque, p_c, omega_tc);
 
         // Scavenge receiver (7): compressor and blower in, cylinders out.
         let air_im = gas::air(t_im);
@@ -439,7 +433,8 @@ impl Engine {
             air_im.r,
             air_im.k,
             air_im.cp,
-            m_c * t_s,
+            // Back flow (surge) leaves at the receiver temperature.
+            m_c * if m_c > 0.0 { t_s } else { t_im },
             m_c,
             cyl.air_flow,
             0.0,

@@ -69,9 +69,13 @@ pub const IGNITION_SPEED: f64 = 10.0 * PI / 30.0;
 pub const IGNITION_FULL_SPEED: f64 = 16.0 * PI / 30.0;
 
 // ---------------------------------------------------------------- friction (31), (32)
-/// Friction mean effective pressure p_f = k1 n + k2 n^2, Pa with n in rpm. Set so that
-/// p_f = 1.15 bar at MCR (mechanical efficiency ~0.94, usual for large two-strokes), half linear.
-pub const FRICTION_K1: f64 = 0.575e5 / 105.0;
+/// Friction mean effective pressure p_f = k1 n + k2 n^2, Pa with n in rpm, plus a small
+/// Coulomb part FRICTION_P0 (ramped in over the first FRICTION_RAMP_SPEED so it stays smooth)
+/// that brings a coasting shaft to rest. Set so that p_f = 1.15 bar at MCR (mechanical
+/// efficiency ~0.94, usual for large two-strokes), half of it in the n^2 term.
+pub const FRICTION_P0: f64 = 0.1e5;
+pub const FRICTION_RAMP_SPEED: f64 = 0.5 * PI / 30.0;
+pub const FRICTION_K1: f64 = (0.575e5 - FRICTION_P0) / 105.0;
 pub const FRICTION_K2: f64 = 0.575e5 / (105.0 * 105.0);
 
 // ---------------------------------------------------------------- shaft and propeller (33)
@@ -115,6 +119,12 @@ pub const MAP_M_PEAK: f64 = 16.24;
 pub const MAP_M_SPAN: f64 = 23.2;
 /// Surge line at x = 0.3 (about 10 % pressure-ratio margin above the rated point).
 pub const MAP_X_SURGE: f64 = 0.3;
+/// Suction through the compressor below pi = 1, corrected kg/s per unit of (negative) head.
+pub const MAP_SUCTION_SLOPE: f64 = 400.0;
+/// Bounded back flow through a surging (or stopped) wheel, kg/s.
+pub const MAP_REVERSE_FLOW: f64 = 3.0;
+/// Churning power of the wheel at zero flow and nu = 1, W (5 % of the ~4.5 MW rated power).
+pub const MAP_CHURNING_POWER: f64 = 0.05 * 4.5e6;
 /// Efficiency: ETA_C_MAX (1 - CX (x - X_OPT)^2 - CN (nu - NU_OPT)^2), clamped 0.40..max.
 pub const ETA_C_MAX: f64 = 0.85;
 pub const ETA_C_X_OPT: f64 = 0.55;

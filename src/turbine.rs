@@ -24,6 +24,8 @@ pub struct TurbinePoint {
     pub efficiency: f64,
     /// Power delivered to the rotor before the mechanical efficiency, W.
     pub power: f64,
+    /// Torque on the rotor (13), N·m: finite at standstill (stall torque), zero past runaway.
+    pub torque: f64,
     /// Outlet temperature, K.
     pub outlet_temperature: f64,
     /// Expansion ratio pi_t = p_em / p_b.
@@ -89,19 +91,21 @@ pub fn turbine(
     };
     // (13) as power: m cp T eta (1 - pi_t^-(k-1)/k)
     let power = mass_flow.max(0.0) * efficiency * dh_s;
+    // Torque = power / omega with eta = ETA_T_MAX s (2 - s), s = omega r / (c_s BSR_OPT) and
+    // dh_s = c_s^2 / 2: defined at omega = 0, where the turbine gives its stall torque.
+    let torque = if mass_flow > 0.0 {
+        mass_flow * ETA_T_MAX * TURBINE_RADIUS * (2.0 - s).max(0.0) * c_s / (2.0 * TURBINE_BSR_OPT)
+    } else {
+        0.0
+    };
     TurbinePoint {
         mass_flow,
         efficiency,
         power,
+        torque,
         outlet_temperature: t_em * (1.0 - efficiency * (1.0 - e1)),
         expansion_ratio: 1.0 / x,
     }
-}
-
-/// Turbine torque (13), N·m, rotor speed floored.
-#[inline]
-pub fn torque(power: f64, omega_tc: f64) -> f64 {
-    power / omega_tc.max(TC_SPEED_FLOOR)
 }
 
 #[cfg(test)]
@@ -146,6 +150,10 @@ mod tests {
             at_ref.efficiency
         );
         assert!(at_ref.outlet_temperature < t_em && at_ref.outlet_temperature > 450.0);
+        // Torque times speed is the power; a stalled rotor gets the largest torque.
+        assert!((at_ref.torque * TC_SPEED_REF - at_ref.power).abs() < 1e-6 * at_ref.power);
+        let stall = turbine(p_em, t_em, r, cp, k, p_b, 0.0);
+        assert!(stall.torque > at_ref.torque && stall.power == 0.0);
     }
 
     #[test]
@@ -155,7 +163,7 @@ mod tests {
             assert!(
                 t.mass_flow.is_finite() && t.power.is_finite() && t.outlet_temperature.is_finite()
             );
-            assert!(t.power >= 0.0);
+            assert!(t.power >= 0.0 && t.torque.is_finite() && t.torque >= 0.0);
         }
     }
 }

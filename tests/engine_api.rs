@@ -188,7 +188,11 @@ fn stopped_engine_stays_put_and_zero_speed_is_defined() {
     assert_eq!(o.shaft_speed, 0.0);
     assert_eq!(o.brake_power, 0.0);
     // At rest: ambient pressure in both receivers, turbocharger and blowers stopped.
-    assert!((o.scavenge_pressure - 1.0e5).abs() < 100.0, "{}", o.scavenge_pressure);
+    assert!(
+        (o.scavenge_pressure - 1.0e5).abs() < 100.0,
+        "{}",
+        o.scavenge_pressure
+    );
     assert!(o.exhaust_receiver_pressure < 1.0e5 + 100.0);
     assert_eq!(o.turbocharger_speed, 0.0);
     assert!(!o.blower_on);
