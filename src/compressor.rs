@@ -124,6 +124,13 @@ pub fn power(mass_flow: f64, cp: f64, t_in: f64, h: f64, eta: f64, nu: f64) -> f
     p.max(churning_power(nu))
 }
 
+/// Absorbed torque (9), N·m: power over the rotor speed, floored at TC_SPEED_FLOOR so it
+/// stays finite at standstill.
+#[inline]
+pub fn torque(power: f64, omega_tc: f64) -> f64 {
+    power / omega_tc.max(TC_SPEED_FLOOR)
+}
+
 /// Disk friction and churning of a wheel with no through-flow, W: ~ speed^3, 5 % of the rated
 /// compressor power at nu = 1 (typical zero-flow power of centrifugal compressors).
 #[inline]

@@ -422,7 +422,8 @@ impl Engine {
         let turb = turbine::turbine(p_em, t_em, exh.r, exh.cp, exh.k, p_b, omega_tc);
 
         // Rotor (14).
-        let d_omega_tc = turbocharger::acceleration(turb.torque, p_c, omega_tc);
+        let tq_c = compressor::torque(p_c, omega_tc);
+        let d_omega_tc = turbocharger::acceleration(turb.torque, tq_c, omega_tc);
 
         // Scavenge receiver (7): compressor and blower in, cylinders out.
         let air_im = gas::air(t_im);

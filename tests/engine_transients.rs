@@ -37,6 +37,11 @@ fn paper_manoeuvre_settles_within_30_s() {
     let schedule = [(0.0, 105.0), (60.0, 83.3), (180.0, 95.5)];
     let mut worst_after_30 = [0.0f64; 3];
     let mut max_speed = 0.0f64;
+    // Last time each segment was outside the 0.5 rpm band, and the rack range over the last
+    // 20 s of each segment (limit cycling would show there).
+    let mut last_out = [0.0f64; 3];
+    let mut rack_band = [(f64::INFINITY, f64::NEG_INFINITY); 3];
+    let seg_end = [60.0, 180.0, 300.0];
     for i in 0..steps {
         let t = i as f64 * dt;
         let k = schedule.iter().rposition(|&(ts, _)| t >= ts).unwrap();
@@ -51,6 +56,13 @@ fn paper_manoeuvre_settles_within_30_s() {
         if t - t_step > 30.0 {
             worst_after_30[k] = worst_after_30[k].max((n - n_set).abs());
         }
+        if (n - n_set).abs() >= 0.5 {
+            last_out[k] = t - t_step;
+        }
+        if seg_end[k] - t < 20.0 {
+            let b = &mut rack_band[k];
+            *b = (b.0.min(o.fuel_index_actual), b.1.max(o.fuel_index_actual));
+        }
         if i % 5000 == 0 {
             eprintln!(
                 "t {t:6.1} n {n:7.2} rack {:.3} p_sc {:.3} bar TC {:.0} rpm lambda {:.2} blower {}",
@@ -63,6 +75,10 @@ fn paper_manoeuvre_settles_within_30_s() {
         }
     }
     eprintln!("worst speed error 30 s after each step: {worst_after_30:?} rpm, max {max_speed:.2}");
+    eprintln!("within 0.5 rpm after {last_out:?} s; rack bands at segment ends {rack_band:?}");
+    for b in rack_band {
+        assert!(b.1 - b.0 < 0.005, "rack still moving (limit cycle?) {b:?}");
+    }
     for w in worst_after_30 {
         assert!(w < 0.5, "speed error {w} rpm 30 s after a step");
     }
@@ -190,4 +206,39 @@ fn reinitialize_after_parameter_change() {
     e.step(30.0);
     assert!((e.outputs().shaft_speed / RPM - 83.3).abs() < 0.05);
     assert!((e.outputs().scavenge_pressure - p0).abs() < 500.0);
+}
+
+/// Fuel cut at MCR against a constant torque: the engine stops within seconds while the
+/// turbocharger still spins, so the compressor is driven left of its surge line. The surge is
+/// flagged, everything stays finite, the receiver blows down and the rotor runs down.
+#[test]
+fn crash_stop_surges_cleanly() {
+    let params = EngineParams {
+        governor_enabled: false,
+        propeller_law_load: false,
+        ..EngineParams::default()
+    };
+    let mut e = Engine::new(params);
+    e.inputs.load_torque = MCR_TORQUE;
+    e.settle_at(MCR_SPEED);
+    assert!(!e.outputs().surge);
+    let p0 = e.outputs().scavenge_pressure;
+    let tc0 = e.outputs().turbocharger_speed;
+    e.inputs.fuel_index = 0.0;
+    let mut surged = false;
+    for _ in 0..(120.0 / 0.05) as usize {
+        e.step(0.05);
+        let o = e.outputs();
+        assert!(finite(o), "{o:?}");
+        surged |= o.surge;
+    }
+    let o = e.outputs();
+    assert!(surged);
+    assert_eq!(o.shaft_speed, 0.0);
+    assert!(
+        o.scavenge_pressure < p0 - 1.0e5,
+        "receiver holds {}",
+        o.scavenge_pressure
+    );
+    assert!(o.turbocharger_speed < 0.7 * tc0);
 }
