@@ -334,12 +334,8 @@ impl Engine {
         x = x.axpy(h / 6.0, &k4);
         x.guard();
         self.x = x;
-        self.blower_on = blower::switch(
-            self.blower_on,
-            x.p_im,
-            self.params.ambient_pressure,
-            x.omega,
-        );
+        let p_a = finite_or(self.params.ambient_pressure, 1.0e5).clamp(0.5e5, 1.5e5);
+        self.blower_on = blower::switch(self.blower_on, x.p_im, p_a, x.omega);
         self.overspeed_trip = governor::overspeed(self.overspeed_trip, x.omega);
     }
 
@@ -360,8 +356,13 @@ impl Engine {
     /// The right-hand side of the MVEM at state `x`: time derivatives and the algebraic values.
     pub(crate) fn derivatives(&self, x: &State, mode: RackMode) -> (State, Aux) {
         let p = &self.params;
-        let p_a = p.ambient_pressure;
-        let t_a = p.ambient_temperature;
+        // Parameters are validated at the FMU boundary; clamp anyway so that no parameter
+        // value can produce NaN here.
+        let p_a = finite_or(p.ambient_pressure, 1.0e5).clamp(0.5e5, 1.5e5);
+        let t_a = finite_or(p.ambient_temperature, 298.15).clamp(220.0, 360.0);
+        let t_cw = finite_or(p.cooling_water_temperature, 298.15).clamp(260.0, 360.0);
+        let gov_gain = finite_or(p.governor_gain, 1.0).clamp(0.0, 1.0e3);
+        let gov_ti = finite_or(p.governor_integral_time, 1.0).clamp(0.01, 1.0e4);
         let omega = x.omega.clamp(0.0, SHAFT_SPEED_MAX);
         let omega_tc = x.omega_tc.clamp(0.0, TC_SPEED_MAX);
         let p_im = x.p_im.clamp(P_MIN, P_MAX);
@@ -375,8 +376,8 @@ impl Engine {
             RackMode::Normal => {
                 let g = governor::governor(
                     p.governor_enabled,
-                    p.governor_gain,
-                    p.governor_integral_time,
+                    gov_gain,
+                    gov_ti,
                     x.gov_integral,
                     setpoint,
                     omega,
@@ -412,7 +413,7 @@ impl Engine {
         let m_c = point.mass_flow;
         let eta_c = point.efficiency;
         let t_tc = compressor::outlet_temperature(t_a, h, eta_c);
-        let t_s = intercooler::outlet_temperature(t_tc, p.cooling_water_temperature)
+        let t_s = intercooler::outlet_temperature(t_tc, t_cw)
             + blower::temperature_rise(dp_blower, rho, air_in.cp);
         let p_c = compressor::power(m_c, air_in.cp, t_a, h, eta_c, nu);
 

@@ -310,3 +310,21 @@ fn dead_slow_and_idle_are_stable() {
         assert!((e.outputs().shaft_speed / RPM - n).abs() < 0.1);
     }
 }
+
+/// Even parameters outside the validated ranges (the FMU rejects them) give finite outputs.
+#[test]
+fn absurd_parameters_stay_finite() {
+    let params = EngineParams {
+        ambient_pressure: 0.0,
+        ambient_temperature: 1.0e6,
+        cooling_water_temperature: -5.0,
+        governor_gain: 0.0,
+        governor_integral_time: 0.0,
+        initial_speed: 1.0e3,
+        ..EngineParams::default()
+    };
+    assert!(params.validate().is_err());
+    let mut e = Engine::new(params);
+    e.step(10.0);
+    assert!(all_finite(e.outputs()), "{:?}", e.outputs());
+}
