@@ -3,9 +3,11 @@
 //!
 //! Integration: classical fourth-order Runge-Kutta at a fixed sub-step `SUB_STEP` = 50 ms.
 //! Why RK4 at 50 ms: the MVEM is not stiff once the turbine's flow function is linearised near
-//! pi_t = 1 (turbine.rs). Its fastest eigenvalues are the exhaust receiver emptying through the
-//! turbine (about -5 1/s at MCR, up to ~-20 1/s at dead slow) and the closed governor loop
-//! (about -11 1/s with K_p = 15), so |lambda h| <= ~1 against RK4's stability limit of 2.78.
+//! pi_t = 1 (turbine.rs). The largest |eigenvalue| of its Jacobian, computed at settled points
+//! from 16 to 110 rpm (test `sub_step_is_stable_everywhere`), runs from ~5 1/s at MCR
+//! (exhaust receiver emptying through the turbine) and ~11 1/s with the governor loop closed
+//! at part load to ~25 1/s at dead slow (turbine near pi_t = 1), so |lambda h| <= 1.25
+//! against RK4's stability limit of 2.78.
 //! Against a 10x finer step the error of a hard manoeuvre is < 0.01 rpm, < 30 Pa, < 0.05 K
 //! (test `sub_step_is_accurate`), far below the model's own error, and the derivative (about
 //! ten transcendental calls, no allocation) costs ~0.2 us, i.e. > 50 000 x real time on one
@@ -581,5 +583,84 @@ impl Snapshot for Engine {
         self.blower_on.visit(s);
         self.overspeed_trip.visit(s);
         self.outputs.visit(s);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::DMatrix;
+
+    fn to_vec(x: &State) -> [f64; 8] {
+        [
+            x.omega,
+            x.theta,
+            x.omega_tc,
+            x.p_im,
+            x.t_im,
+            x.p_em,
+            x.t_em,
+            x.gov_integral,
+        ]
+    }
+
+    fn from_vec(v: &[f64; 8]) -> State {
+        State {
+            omega: v[0],
+            theta: v[1],
+            omega_tc: v[2],
+            p_im: v[3],
+            t_im: v[4],
+            p_em: v[5],
+            t_em: v[6],
+            gov_integral: v[7],
+        }
+    }
+
+    /// Largest |eigenvalue| of the numerical Jacobian of the derivative at the engine's state.
+    fn spectral_radius(e: &Engine) -> f64 {
+        let x0 = to_vec(e.state());
+        let mut j = DMatrix::<f64>::zeros(8, 8);
+        for c in 0..8 {
+            let d = 1e-6 * x0[c].abs().max(1e-3);
+            let (mut xp, mut xm) = (x0, x0);
+            xp[c] += d;
+            xm[c] -= d;
+            let (fp, _) = e.derivatives(&from_vec(&xp), RackMode::Normal);
+            let (fm, _) = e.derivatives(&from_vec(&xm), RackMode::Normal);
+            let (fp, fm) = (to_vec(&fp), to_vec(&fm));
+            for r in 0..8 {
+                j[(r, c)] = (fp[r] - fm[r]) / (2.0 * d);
+            }
+        }
+        j.complex_eigenvalues()
+            .iter()
+            .map(|l| l.norm())
+            .fold(0.0, f64::max)
+    }
+
+    /// The sub-step sits well inside RK4's stability region (|lambda h| < 2.78 on the real
+    /// axis) at every operating point, with the governor on and off.
+    #[test]
+    fn sub_step_is_stable_everywhere() {
+        let rpm = PI / 30.0;
+        let mut worst = 0.0f64;
+        for gov in [true, false] {
+            for n in [16.0, 25.0, 40.0, 66.1, 83.3, 95.4, 105.0, 110.0] {
+                let params = EngineParams {
+                    governor_enabled: gov,
+                    initial_speed: n * rpm,
+                    ..EngineParams::default()
+                };
+                let e = Engine::new(params);
+                let rho = spectral_radius(&e);
+                eprintln!(
+                    "governor {gov}, {n} rpm: max |lambda| = {rho:.2} 1/s, |lambda| h = {:.2}",
+                    rho * SUB_STEP
+                );
+                worst = worst.max(rho * SUB_STEP);
+            }
+        }
+        assert!(worst < 2.0, "|lambda| h = {worst}");
     }
 }
