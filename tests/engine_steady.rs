@@ -3,6 +3,7 @@
 use marine_diesel::steady::steady_state;
 use marine_diesel::{Engine, EngineParams, Outputs};
 use std::f64::consts::PI;
+use std::sync::OnceLock;
 
 const RPM: f64 = PI / 30.0;
 
@@ -42,9 +43,15 @@ fn mcr_power_at_fuel_index_one() {
     assert!((o.bmep / 1e5 - 18.0).abs() < 0.18, "bmep {}", o.bmep / 1e5);
 }
 
+/// The settled MCR point, computed once for the per-target tests below.
+fn mcr() -> &'static Outputs {
+    static MCR: OnceLock<Outputs> = OnceLock::new();
+    MCR.get_or_init(|| at(1.0))
+}
+
 #[test]
-fn mcr_point() {
-    let o = at(1.0);
+fn mcr_brake_power_and_rack() {
+    let o = mcr();
     let kw = o.brake_power / 1e3;
     assert!((kw - 12240.0).abs() < 0.01 * 12240.0, "{kw}");
     assert!(
@@ -52,28 +59,56 @@ fn mcr_point() {
         "rack {}",
         o.fuel_index_actual
     );
-    assert!((o.bmep / 1e5 - 18.0).abs() < 0.18, "bmep {}", o.bmep / 1e5);
-    let sfoc = g_per_kwh(&o);
+    assert!(!o.surge && !o.blower_on && !o.overspeed_trip);
+}
+
+#[test]
+fn mcr_bmep() {
+    let bmep = mcr().bmep / 1e5;
+    assert!((bmep - 18.0).abs() < 0.18, "bmep {bmep}");
+}
+
+#[test]
+fn mcr_sfoc() {
+    let sfoc = g_per_kwh(mcr());
     assert!((165.0..=178.0).contains(&sfoc), "sfoc {sfoc}");
+}
+
+#[test]
+fn mcr_scavenge_pressure() {
+    let o = mcr();
     let p_sc = o.scavenge_pressure / 1e5;
     assert!((3.4..=3.8).contains(&p_sc), "p_scav {p_sc}");
-    let t_exr = o.exhaust_receiver_temperature - 273.15;
+    // Scavenging needs p_scav > p_exhaust receiver.
+    assert!(o.scavenge_pressure > o.exhaust_receiver_pressure);
+}
+
+#[test]
+fn mcr_exhaust_receiver_temperature() {
+    let t_exr = mcr().exhaust_receiver_temperature - 273.15;
     assert!(
         (380.0..=450.0).contains(&t_exr),
         "T exhaust receiver {t_exr}"
     );
-    let t_t = o.turbine_outlet_temperature - 273.15;
+}
+
+#[test]
+fn mcr_temperature_after_turbine() {
+    let t_t = mcr().turbine_outlet_temperature - 273.15;
     assert!((230.0..=280.0).contains(&t_t), "T after turbine {t_t}");
-    let exh = o.exhaust_gas_flow * 3600.0 / kw;
+}
+
+#[test]
+fn mcr_exhaust_gas_amount() {
+    let o = mcr();
+    let exh = o.exhaust_gas_flow * 3600.0 / (o.brake_power / 1e3);
     assert!((8.5..=9.5).contains(&exh), "exhaust {exh} kg/kWh");
-    assert!(
-        (1.8..=2.6).contains(&o.excess_air_ratio),
-        "lambda {}",
-        o.excess_air_ratio
-    );
-    assert!(!o.surge && !o.blower_on && !o.overspeed_trip);
-    // Scavenging needs p_scav > p_exhaust receiver.
-    assert!(o.scavenge_pressure > o.exhaust_receiver_pressure);
+}
+
+#[test]
+fn mcr_excess_air() {
+    let lambda = mcr().excess_air_ratio;
+    assert!((1.8..=2.6).contains(&lambda), "lambda {lambda}");
 }
 
 #[test]
