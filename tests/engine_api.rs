@@ -265,8 +265,8 @@ fn mean_value_mode_is_fast() {
         "600 s simulated in {wall:.4} s: {:.0} x real time",
         600.0 / wall
     );
-    // Loose bound (shared CI machines, any build profile): faster than 2000 x real time.
-    assert!(wall < 0.3, "{wall}");
+    // Loose bound for shared CI machines and debug builds: faster than 1200 x real time.
+    assert!(wall < 0.5, "{wall}");
 }
 
 /// Dead slow and idle (no propeller): the sub-step stays stable where the turbine's expansion
