@@ -42,7 +42,7 @@ pub fn head(pi: f64, mu: f64) -> f64 {
 /// Corrected speed nu of a rotor speed `omega_tc` (rad/s) at inlet temperature `t_in`.
 #[inline]
 pub fn corrected_speed(omega_tc: f64, t_in: f64) -> f64 {
-    omega_tc.max(0.0) / TC_SPEED_REF * (MAP_T_REF / t_in).sqrt()
+    omega_tc.max(0.0) * (1.0 / TC_SPEED_REF) * (MAP_T_REF / t_in).sqrt()
 }
 
 /// The map at corrected speed `nu` and head `h`, inlet `p_in`, `t_in`.
@@ -58,7 +58,7 @@ pub fn corrected_speed(omega_tc: f64, t_in: f64) -> f64 {
 pub fn map(nu: f64, h: f64, p_in: f64, t_in: f64) -> MapPoint {
     if h < 0.0 {
         let mut p = map(nu, 0.0, p_in, t_in);
-        let flow_scale = (p_in / MAP_P_REF) * (MAP_T_REF / t_in).sqrt();
+        let flow_scale = p_in * (1.0 / MAP_P_REF) * (MAP_T_REF / t_in).sqrt();
         p.mass_flow += MAP_SUCTION_SLOPE * (-h) * flow_scale;
         return p;
     }
@@ -80,7 +80,8 @@ fn map_above_floor(nu: f64, h: f64, p_in: f64, t_in: f64) -> MapPoint {
         (nu * nu * (MAP_M_PEAK + MAP_M_SPAN * x), x, false)
     } else {
         // dm/dh at the surge point: m = nu^2 (M_PEAK + M_SPAN x), dx/dh = -1/(4 h_max x^3).
-        let slope = -nu * nu * MAP_M_SPAN / (4.0 * h_max * MAP_X_SURGE.powi(3));
+        let slope =
+            -nu * nu * (MAP_M_SPAN / (4.0 * MAP_X_SURGE * MAP_X_SURGE * MAP_X_SURGE)) / h_max;
         let m_s = nu * nu * (MAP_M_PEAK + MAP_M_SPAN * MAP_X_SURGE);
         (
             (m_s + slope * (h - h_surge)).max(-MAP_REVERSE_FLOW),
@@ -91,7 +92,7 @@ fn map_above_floor(nu: f64, h: f64, p_in: f64, t_in: f64) -> MapPoint {
     let dx = x.min(1.0) - ETA_C_X_OPT;
     let dn = nu - ETA_C_NU_OPT;
     let eta = (ETA_C_MAX * (1.0 - ETA_C_CX * dx * dx - ETA_C_CN * dn * dn)).clamp(0.40, ETA_C_MAX);
-    let flow_scale = (p_in / MAP_P_REF) * (MAP_T_REF / t_in).sqrt();
+    let flow_scale = p_in * (1.0 / MAP_P_REF) * (MAP_T_REF / t_in).sqrt();
     MapPoint {
         mass_flow: m_corr * flow_scale,
         efficiency: eta,

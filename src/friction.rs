@@ -8,14 +8,16 @@ use std::f64::consts::PI;
 #[inline]
 pub fn fmep(omega: f64) -> f64 {
     let omega = omega.max(0.0);
-    let n = omega * 30.0 / PI;
-    FRICTION_P0 * (omega / FRICTION_RAMP_SPEED).min(1.0) + FRICTION_K1 * n + FRICTION_K2 * n * n
+    let n = omega * (30.0 / PI);
+    FRICTION_P0 * (omega * (1.0 / FRICTION_RAMP_SPEED)).min(1.0)
+        + FRICTION_K1 * n
+        + FRICTION_K2 * n * n
 }
 
 /// Friction torque (32), N·m (zero at standstill; the shaft holds itself there).
 #[inline]
 pub fn torque(omega: f64) -> f64 {
-    N_CYL * VD * fmep(omega) / (2.0 * PI * NST)
+    fmep(omega) * (N_CYL * VD / (2.0 * PI * NST))
 }
 
 #[cfg(test)]

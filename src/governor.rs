@@ -20,14 +20,14 @@ pub struct GovernorPoint {
 /// Upper rack limit of the scavenge-pressure limiter: fuel for alpha = SCAV_LIMIT_ALPHA.
 #[inline]
 pub fn scavenge_limit(omega: f64, p_im: f64, t_im: f64) -> f64 {
-    let fuel = air_per_cycle(omega, p_im, t_im) / (L0 * PHI_S * SCAV_LIMIT_ALPHA);
-    (fuel / FUEL_PER_CYCLE_REF).max(SCAV_LIMIT_FLOOR)
+    let fuel = air_per_cycle(omega, p_im, t_im);
+    (fuel * (1.0 / (L0 * PHI_S * SCAV_LIMIT_ALPHA * FUEL_PER_CYCLE_REF))).max(SCAV_LIMIT_FLOOR)
 }
 
 /// Upper rack limit of the torque limiter at shaft speed `omega`.
 #[inline]
 pub fn torque_limit(omega: f64) -> f64 {
-    (TQ_LIMIT_A + TQ_LIMIT_B * omega.max(0.0) / MCR_SPEED).min(RACK_MAX)
+    (TQ_LIMIT_A + TQ_LIMIT_B * omega.max(0.0) * (1.0 / MCR_SPEED)).min(RACK_MAX)
 }
 
 /// The governor. `enabled` false: rack = `fuel_index` (clamped), I tracks it (bumpless).
@@ -45,12 +45,12 @@ pub fn governor(
     tripped: bool,
 ) -> GovernorPoint {
     let fuel_index = fuel_index.clamp(0.0, RACK_MAX);
-    let e = (setpoint - omega) / MCR_SPEED;
+    let e = (setpoint - omega) * (1.0 / MCR_SPEED);
     let u = gain * e + integral;
     if !enabled {
         return GovernorPoint {
             rack: if tripped { 0.0 } else { fuel_index },
-            integral_rate: (fuel_index - u) / GOV_TRACKING_TIME,
+            integral_rate: (fuel_index - u) * (1.0 / GOV_TRACKING_TIME),
         };
     }
     let upper = fuel_index
@@ -59,7 +59,7 @@ pub fn governor(
     let r = u.clamp(0.0, upper);
     GovernorPoint {
         rack: if tripped { 0.0 } else { r },
-        integral_rate: gain / integral_time * e + (r - u) / GOV_TRACKING_TIME,
+        integral_rate: gain / integral_time * e + (r - u) * (1.0 / GOV_TRACKING_TIME),
     }
 }
 

@@ -29,19 +29,19 @@ pub struct CylinderPoint {
 /// Volumetric (delivery) coefficient eta_v of (1) at shaft speed `omega`.
 #[inline]
 pub fn eta_v(omega: f64) -> f64 {
-    ETA_V * (1.0 + ETA_V_SLOPE * (1.0 - omega.max(0.0) / MCR_SPEED)).max(0.0)
+    ETA_V * (1.0 + ETA_V_SLOPE * (1.0 - omega.max(0.0) * (1.0 / MCR_SPEED))).max(0.0)
 }
 
 /// Air per cylinder per cycle, kg: eta_v p_im Vd / (R T_im), (1) without the cycle rate.
 #[inline]
 pub fn air_per_cycle(omega: f64, p_im: f64, t_im: f64) -> f64 {
-    eta_v(omega) * p_im * VD / (R_AIR * t_im)
+    eta_v(omega) * p_im * (VD / R_AIR) / t_im
 }
 
 /// Combustion share 0..1 by speed: no ignition below IGNITION_SPEED.
 #[inline]
 pub fn ignition(omega: f64) -> f64 {
-    ((omega - IGNITION_SPEED) / (IGNITION_FULL_SPEED - IGNITION_SPEED)).clamp(0.0, 1.0)
+    ((omega - IGNITION_SPEED) * (1.0 / (IGNITION_FULL_SPEED - IGNITION_SPEED))).clamp(0.0, 1.0)
 }
 
 /// Speed part of (4), n in rpm.
@@ -53,9 +53,9 @@ pub fn eta_i_speed(n: f64) -> f64 {
 /// The cylinders at speed `omega` (rad/s), rack `rack`, scavenge state `p_im`, `t_im`.
 pub fn cylinders(omega: f64, rack: f64, p_im: f64, t_im: f64) -> CylinderPoint {
     let omega = omega.max(0.0);
-    let n = omega * 30.0 / PI;
+    let n = omega * (30.0 / PI);
     // Cycles per second of all cylinders: N_cyl n / (60 Nst).
-    let cycles = N_CYL * n / (60.0 * NST);
+    let cycles = n * (N_CYL / (60.0 * NST));
     let air_cyc = air_per_cycle(omega, p_im, t_im);
     let fuel_cyc = rack.max(0.0) * FUEL_PER_CYCLE_REF * ignition(omega);
     // 1/alpha of (3), defined with no fuel.
@@ -68,7 +68,7 @@ pub fn cylinders(omega: f64, rack: f64, p_im: f64, t_im: f64) -> CylinderPoint {
     // (4) with a5 = -2: (1 - a4 / alpha^2), floored at zero (far past the smoke limit).
     let eta_i = eta_i_speed(n) * (1.0 - ETA_I_A4 * inv_alpha * inv_alpha).max(0.0);
     // (5): T_i = eta_i H_u m_fuel / omega = eta_i H_u m_f N_cyl / (2 pi Nst).
-    let torque = eta_i * H_U * fuel_cyc * N_CYL / (2.0 * PI * NST);
+    let torque = eta_i * fuel_cyc * (H_U * N_CYL / (2.0 * PI * NST));
     // (6): T_e = T_im + K / (1 + L0 alpha) = T_im + K inv_alpha / (inv_alpha + L0).
     let exhaust_temperature = t_im + K_EXHAUST * inv_alpha / (inv_alpha + L0);
     CylinderPoint {

@@ -6,7 +6,7 @@ use std::f64::consts::PI;
 /// Propeller torque, N·m, at shaft speed `omega` (rad/s).
 #[inline]
 pub fn torque(omega: f64) -> f64 {
-    let n = omega.max(0.0) / (2.0 * PI);
+    let n = omega.max(0.0) * (1.0 / (2.0 * PI));
     PROPELLER_KQ * SEA_WATER_DENSITY * n * n * PROPELLER_DIAMETER.powi(5)
 }
 
