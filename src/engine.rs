@@ -3,9 +3,11 @@
 //!
 //! Integration: classical fourth-order Runge-Kutta at a fixed sub-step `SUB_STEP` = 50 ms.
 //! Why RK4 at 50 ms: the MVEM is not stiff once the turbine's flow function is linearised near
-//! pi_t = 1 (turbine.rs). Its fastest eigenvalues are the exhaust receiver emptying through the
-//! turbine (about -5 1/s at MCR, up to ~-20 1/s at dead slow) and the closed governor loop
-//! (about -11 1/s with K_p = 15), so |lambda h| <= ~1 against RK4's stability limit of 2.78.
+//! pi_t = 1 (turbine.rs). The largest |eigenvalue| of its Jacobian, computed at settled points
+//! from 16 to 110 rpm (test `sub_step_is_stable_everywhere`), runs from ~5 1/s at MCR
+//! (exhaust receiver emptying through the turbine) and ~11 1/s with the governor loop closed
+//! at part load to ~25 1/s at dead slow (turbine near pi_t = 1), so |lambda h| <= 1.25
+//! against RK4's stability limit of 2.78.
 //! Against a 10x finer step the error of a hard manoeuvre is < 0.01 rpm, < 30 Pa, < 0.05 K
 //! (test `sub_step_is_accurate`), far below the model's own error, and the derivative (about
 //! ten transcendental calls, no allocation) costs ~0.2 us, i.e. > 50 000 x real time on one
@@ -254,7 +256,30 @@ impl Engine {
     /// external load). With the governor on, the setpoint is the initial speed and `fuel_index`
     /// stays 1.0 (the upper limit); with it off, `fuel_index` is set to the steady rack.
     pub fn new(params: EngineParams) -> Engine {
-        let mut e = Engine {
+        let mut e = Engine::new_unsettled(params);
+        let speed = e.params.initial_speed;
+        e.settle_at(speed);
+        e
+    }
+
+    /// Rebuild the state from the (possibly changed) parameters, keeping the inputs and time:
+    /// steady at `params.initial_speed` under the current external load torque; the inputs are
+    /// then restored as they were (so a governor setpoint elsewhere moves the engine from there).
+    pub fn reinitialize(&mut self) {
+        let inputs = self.inputs;
+        let time = self.time;
+        let mut e = Engine::new_unsettled(self.params.clone());
+        e.inputs = inputs;
+        let speed = e.params.initial_speed;
+        e.settle_at(speed);
+        e.inputs = inputs;
+        e.time = time;
+        e.refresh_outputs();
+        *self = e;
+    }
+
+    fn new_unsettled(params: EngineParams) -> Engine {
+        Engine {
             params,
             inputs: Inputs::default(),
             time: 0.0,
@@ -262,20 +287,7 @@ impl Engine {
             blower_on: false,
             overspeed_trip: false,
             outputs: Outputs::default(),
-        };
-        let speed = e.params.initial_speed;
-        e.settle_at(speed);
-        e
-    }
-
-    /// Rebuild the state from the (possibly changed) parameters, keeping the inputs and time.
-    pub fn reinitialize(&mut self) {
-        let inputs = self.inputs;
-        let time = self.time;
-        *self = Engine::new(self.params.clone());
-        self.inputs = inputs;
-        self.time = time;
-        self.refresh_outputs();
+        }
     }
 
     /// Advance by `dt` seconds (any dt > 0) with fixed internal sub-steps of `SUB_STEP` plus a
@@ -324,7 +336,8 @@ impl Engine {
         x = x.axpy(h / 6.0, &k4);
         x.guard();
         self.x = x;
-        self.blower_on = blower::switch(self.blower_on, x.p_im, self.params.ambient_pressure);
+        let p_a = finite_or(self.params.ambient_pressure, 1.0e5).clamp(0.5e5, 1.5e5);
+        self.blower_on = blower::switch(self.blower_on, x.p_im, p_a, x.omega);
         self.overspeed_trip = governor::overspeed(self.overspeed_trip, x.omega);
     }
 
@@ -345,8 +358,13 @@ impl Engine {
     /// The right-hand side of the MVEM at state `x`: time derivatives and the algebraic values.
     pub(crate) fn derivatives(&self, x: &State, mode: RackMode) -> (State, Aux) {
         let p = &self.params;
-        let p_a = p.ambient_pressure;
-        let t_a = p.ambient_temperature;
+        // Parameters are validated at the FMU boundary; clamp anyway so that no parameter
+        // value can produce NaN here.
+        let p_a = finite_or(p.ambient_pressure, 1.0e5).clamp(0.5e5, 1.5e5);
+        let t_a = finite_or(p.ambient_temperature, 298.15).clamp(220.0, 360.0);
+        let t_cw = finite_or(p.cooling_water_temperature, 298.15).clamp(260.0, 360.0);
+        let gov_gain = finite_or(p.governor_gain, 1.0).clamp(0.0, 1.0e3);
+        let gov_ti = finite_or(p.governor_integral_time, 1.0).clamp(0.01, 1.0e4);
         let omega = x.omega.clamp(0.0, SHAFT_SPEED_MAX);
         let omega_tc = x.omega_tc.clamp(0.0, TC_SPEED_MAX);
         let p_im = x.p_im.clamp(P_MIN, P_MAX);
@@ -360,8 +378,8 @@ impl Engine {
             RackMode::Normal => {
                 let g = governor::governor(
                     p.governor_enabled,
-                    p.governor_gain,
-                    p.governor_integral_time,
+                    gov_gain,
+                    gov_ti,
                     x.gov_integral,
                     setpoint,
                     omega,
@@ -380,32 +398,26 @@ impl Engine {
         let m_out = cyl.air_flow + cyl.fuel_flow;
 
         // Compressor (8), (9), intercooler (15)-(17) and blowers in series:
-        // p_s = p_im + dp_cooler(m_c) - dp_blower(m_c). The implicit loop is closed by two
-        // fixed-point passes from the cylinder air flow; the map is steep (dm/dpi ~ -8 kg/s)
-        // and the cooler drop and blower rise small, so each pass contracts the error >5x.
+        // p_s = p_im + dp_cooler - dp_blower. The cooler drop and the blower rise are taken at
+        // the cylinder air flow, which equals the compressor flow in the mean; in a transient
+        // they differ by the receiver's filling rate, which moves the (<= 3 kPa) cooler drop by
+        // a few hundred Pa at most. This keeps the compressor explicit: one map evaluation and
+        // no algebraic loop (which does not converge by fixed point in the suction branch).
         let air_in = gas::air(t_a);
         let mu = air_in.r / air_in.cp;
         let nu = compressor::corrected_speed(omega_tc, t_a);
         let rho = p_im / (gas::R_AIR * t_im);
-        let mut m_c = cyl.air_flow;
-        let mut point = compressor::map(nu, 0.0, p_a, t_a);
-        let mut h = 0.0;
-        let mut pi_c = 1.0;
-        let mut dp_cooler = 0.0;
-        let mut dp_blower = 0.0;
-        for _ in 0..2 {
-            dp_cooler = intercooler::pressure_drop(m_c, rho);
-            dp_blower = blower::pressure_rise(self.blower_on, m_c);
-            pi_c = (p_im + dp_cooler - dp_blower) / p_a;
-            h = compressor::head(pi_c, mu);
-            point = compressor::map(nu, h, p_a, t_a);
-            m_c = point.mass_flow;
-        }
+        let dp_cooler = intercooler::pressure_drop(cyl.air_flow, rho);
+        let dp_blower = blower::pressure_rise(self.blower_on, cyl.air_flow);
+        let pi_c = (p_im + dp_cooler - dp_blower) / p_a;
+        let h = compressor::head(pi_c, mu);
+        let point = compressor::map(nu, h, p_a, t_a);
+        let m_c = point.mass_flow;
         let eta_c = point.efficiency;
         let t_tc = compressor::outlet_temperature(t_a, h, eta_c);
-        let t_s = intercooler::outlet_temperature(t_tc, p.cooling_water_temperature)
+        let t_s = intercooler::outlet_temperature(t_tc, t_cw)
             + blower::temperature_rise(dp_blower, rho, air_in.cp);
-        let p_c = compressor::power(m_c, air_in.cp, t_a, h, eta_c);
+        let p_c = compressor::power(m_c, air_in.cp, t_a, h, eta_c, nu);
 
         // Turbine (10)-(13); back pressure rises with the square of the exhaust flow.
         let exh = gas::exhaust(t_em, cyl.exhaust_phi);
@@ -413,7 +425,8 @@ impl Engine {
         let turb = turbine::turbine(p_em, t_em, exh.r, exh.cp, exh.k, p_b, omega_tc);
 
         // Rotor (14).
-        let d_omega_tc = turbocharger::acceleration(turb.power, p_c, omega_tc);
+        let tq_c = compressor::torque(p_c, omega_tc);
+        let d_omega_tc = turbocharger::acceleration(turb.torque, tq_c, omega_tc);
 
         // Scavenge receiver (7): compressor and blower in, cylinders out.
         let air_im = gas::air(t_im);
@@ -424,7 +437,8 @@ impl Engine {
             air_im.r,
             air_im.k,
             air_im.cp,
-            m_c * t_s,
+            // Back flow (surge) leaves at the receiver temperature.
+            m_c * if m_c > 0.0 { t_s } else { t_im },
             m_c,
             cyl.air_flow,
             0.0,
@@ -569,5 +583,84 @@ impl Snapshot for Engine {
         self.blower_on.visit(s);
         self.overspeed_trip.visit(s);
         self.outputs.visit(s);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::DMatrix;
+
+    fn to_vec(x: &State) -> [f64; 8] {
+        [
+            x.omega,
+            x.theta,
+            x.omega_tc,
+            x.p_im,
+            x.t_im,
+            x.p_em,
+            x.t_em,
+            x.gov_integral,
+        ]
+    }
+
+    fn from_vec(v: &[f64; 8]) -> State {
+        State {
+            omega: v[0],
+            theta: v[1],
+            omega_tc: v[2],
+            p_im: v[3],
+            t_im: v[4],
+            p_em: v[5],
+            t_em: v[6],
+            gov_integral: v[7],
+        }
+    }
+
+    /// Largest |eigenvalue| of the numerical Jacobian of the derivative at the engine's state.
+    fn spectral_radius(e: &Engine) -> f64 {
+        let x0 = to_vec(e.state());
+        let mut j = DMatrix::<f64>::zeros(8, 8);
+        for c in 0..8 {
+            let d = 1e-6 * x0[c].abs().max(1e-3);
+            let (mut xp, mut xm) = (x0, x0);
+            xp[c] += d;
+            xm[c] -= d;
+            let (fp, _) = e.derivatives(&from_vec(&xp), RackMode::Normal);
+            let (fm, _) = e.derivatives(&from_vec(&xm), RackMode::Normal);
+            let (fp, fm) = (to_vec(&fp), to_vec(&fm));
+            for r in 0..8 {
+                j[(r, c)] = (fp[r] - fm[r]) / (2.0 * d);
+            }
+        }
+        j.complex_eigenvalues()
+            .iter()
+            .map(|l| l.norm())
+            .fold(0.0, f64::max)
+    }
+
+    /// The sub-step sits well inside RK4's stability region (|lambda h| < 2.78 on the real
+    /// axis) at every operating point, with the governor on and off.
+    #[test]
+    fn sub_step_is_stable_everywhere() {
+        let rpm = PI / 30.0;
+        let mut worst = 0.0f64;
+        for gov in [true, false] {
+            for n in [16.0, 25.0, 40.0, 66.1, 83.3, 95.4, 105.0, 110.0] {
+                let params = EngineParams {
+                    governor_enabled: gov,
+                    initial_speed: n * rpm,
+                    ..EngineParams::default()
+                };
+                let e = Engine::new(params);
+                let rho = spectral_radius(&e);
+                eprintln!(
+                    "governor {gov}, {n} rpm: max |lambda| = {rho:.2} 1/s, |lambda| h = {:.2}",
+                    rho * SUB_STEP
+                );
+                worst = worst.max(rho * SUB_STEP);
+            }
+        }
+        assert!(worst < 2.0, "|lambda| h = {worst}");
     }
 }

@@ -19,15 +19,15 @@ pub struct GovernorPoint {
 
 /// Upper rack limit of the scavenge-pressure limiter: fuel for alpha = SCAV_LIMIT_ALPHA.
 #[inline]
-pub fn scavenge_limit(p_im: f64, t_im: f64) -> f64 {
-    let fuel = air_per_cycle(p_im, t_im) / (L0 * PHI_S * SCAV_LIMIT_ALPHA);
-    (fuel / FUEL_PER_CYCLE_REF).max(SCAV_LIMIT_FLOOR)
+pub fn scavenge_limit(omega: f64, p_im: f64, t_im: f64) -> f64 {
+    let fuel = air_per_cycle(omega, p_im, t_im);
+    (fuel * (1.0 / (L0 * PHI_S * SCAV_LIMIT_ALPHA * FUEL_PER_CYCLE_REF))).max(SCAV_LIMIT_FLOOR)
 }
 
 /// Upper rack limit of the torque limiter at shaft speed `omega`.
 #[inline]
 pub fn torque_limit(omega: f64) -> f64 {
-    (TQ_LIMIT_A + TQ_LIMIT_B * omega.max(0.0) / MCR_SPEED).min(RACK_MAX)
+    (TQ_LIMIT_A + TQ_LIMIT_B * omega.max(0.0) * (1.0 / MCR_SPEED)).min(RACK_MAX)
 }
 
 /// The governor. `enabled` false: rack = `fuel_index` (clamped), I tracks it (bumpless).
@@ -45,21 +45,21 @@ pub fn governor(
     tripped: bool,
 ) -> GovernorPoint {
     let fuel_index = fuel_index.clamp(0.0, RACK_MAX);
-    let e = (setpoint - omega) / MCR_SPEED;
+    let e = (setpoint - omega) * (1.0 / MCR_SPEED);
     let u = gain * e + integral;
     if !enabled {
         return GovernorPoint {
             rack: if tripped { 0.0 } else { fuel_index },
-            integral_rate: (fuel_index - u) / GOV_TRACKING_TIME,
+            integral_rate: (fuel_index - u) * (1.0 / GOV_TRACKING_TIME),
         };
     }
     let upper = fuel_index
-        .min(scavenge_limit(p_im, t_im))
+        .min(scavenge_limit(omega, p_im, t_im))
         .min(torque_limit(omega));
     let r = u.clamp(0.0, upper);
     GovernorPoint {
         rack: if tripped { 0.0 } else { r },
-        integral_rate: gain / integral_time * e + (r - u) / GOV_TRACKING_TIME,
+        integral_rate: gain / integral_time * e + (r - u) * (1.0 / GOV_TRACKING_TIME),
     }
 }
 
@@ -107,7 +107,9 @@ mod tests {
             310.0,
             false,
         );
-        assert!((g.rack - scavenge_limit(1.2e5, 310.0)).abs() < 1e-12 && g.rack < 1.0);
+        assert!(
+            (g.rack - scavenge_limit(0.9 * MCR_SPEED, 1.2e5, 310.0)).abs() < 1e-12 && g.rack < 1.0
+        );
         // Trip cuts the fuel, even with the governor off.
         assert_eq!(
             governor(false, 6.0, 2.0, 0.0, 0.0, 0.0, 1.0, 1e5, 300.0, true).rack,
