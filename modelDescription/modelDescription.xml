@@ -75,7 +75,7 @@
   <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
   <ModelVariables>
     <ScalarVariable name="fuelIndex" valueReference="1" description="Fuel index (rack), 1 = rated fuel per cycle; with the governor on, the upper rack limit" causality="input" variability="continuous">
-      <Real start="1.0000432053916009" min="0" max="1.1"/>
+      <Real start="1.1" min="0" max="1.1"/>
     </ScalarVariable>
     <ScalarVariable name="loadTorque" valueReference="2" description="External load torque on the shaft (added to the propeller law if enabled)" causality="input" variability="continuous">
       <Real declaredType="Torque" unit="N.m" start="0" min="-10000000" max="10000000"/>

@@ -41,7 +41,9 @@ pub struct Inputs {
 impl Default for Inputs {
     fn default() -> Self {
         Inputs {
-            fuel_index: 1.0,
+            // With the governor on (the default) the fuel index is the upper rack limit: start
+            // it at the rack's end stop so that it limits nothing until the user sets it.
+            fuel_index: RACK_MAX,
             load_torque: 0.0,
             speed_setpoint: 105.0 * std::f64::consts::PI / 30.0,
         }
@@ -254,7 +256,8 @@ pub struct Engine {
 impl Engine {
     /// A new engine in steady state at `params.initial_speed` on the propeller law (plus a zero
     /// external load). With the governor on, the setpoint is the initial speed and `fuel_index`
-    /// stays 1.0 (the upper limit); with it off, `fuel_index` is set to the steady rack.
+    /// stays at its default, the rack's end stop; with it off, `fuel_index` is set to the
+    /// steady rack.
     pub fn new(params: EngineParams) -> Engine {
         let mut e = Engine::new_unsettled(params);
         let speed = e.params.initial_speed;
