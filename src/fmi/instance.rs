@@ -355,9 +355,7 @@ impl Instance {
             let v = self.lookup(NAME, *vr, true)?;
             self.settable(NAME, v)?;
             let (lo, hi) = v.range();
-            let bad =
-                !x.is_finite() || lo.is_some_and(|lo| *x < lo) || hi.is_some_and(|hi| *x > hi);
-            if bad {
+            if admit(*x, lo, hi).is_none() {
                 return Err(self.fail(
                     Fmi2Status::Error,
                     &format!(
@@ -372,8 +370,9 @@ impl Instance {
         }
         for (vr, x) in vrs.iter().zip(values) {
             let v = self.lookup(NAME, *vr, true)?;
-            if let Access::Real { set: Some(set), .. } = v.access {
-                set(&mut self.sim.engine, v.index, *x);
+            let (lo, hi) = v.range();
+            if let (Access::Real { set: Some(set), .. }, Some(x)) = (v.access, admit(*x, lo, hi)) {
+                set(&mut self.sim.engine, v.index, x);
             }
             self.sim.params_dirty |= v.causality == Causality::Parameter;
         }
@@ -561,6 +560,26 @@ fn fresh_sim() -> SimState {
     }
 }
 
+/// Rounding slack at a variable's bounds: importers that interpolate inputs produce values a
+/// few ulps outside a range they mean to reach exactly (fmpy gives 1.1000000000000003 for 1.1).
+const RANGE_SLACK: f64 = 1e-9;
+
+/// The value to apply for `x` under the range [lo, hi]: `x` itself inside, the bound itself
+/// within [`RANGE_SLACK`] (relative) outside, `None` further out or when not finite.
+fn admit(x: f64, lo: Option<f64>, hi: Option<f64>) -> Option<f64> {
+    if !x.is_finite() {
+        return None;
+    }
+    let slack = |b: f64| RANGE_SLACK * b.abs().max(1.0);
+    match (lo, hi) {
+        (Some(lo), _) if x < lo - slack(lo) => None,
+        (_, Some(hi)) if x > hi + slack(hi) => None,
+        (Some(lo), _) if x < lo => Some(lo),
+        (_, Some(hi)) if x > hi => Some(hi),
+        _ => Some(x),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -654,5 +673,16 @@ mod tests {
             i.status_kind("x", FMI2_TERMINATED, FMI2_LAST_SUCCESSFUL_TIME),
             Err(Fmi2Status::Error)
         );
+    }
+
+    #[test]
+    fn bounds_admit_rounding_and_nothing_more() {
+        assert_eq!(admit(1.1000000000000003, Some(0.0), Some(1.1)), Some(1.1));
+        assert_eq!(admit(-1e-17, Some(0.0), Some(1.1)), Some(0.0));
+        assert_eq!(admit(0.5, Some(0.0), Some(1.1)), Some(0.5));
+        assert_eq!(admit(1.1 + 1e-6, Some(0.0), Some(1.1)), None);
+        assert_eq!(admit(f64::NAN, None, None), None);
+        assert_eq!(admit(f64::INFINITY, None, None), None);
+        assert_eq!(admit(-1e300, None, Some(1.0)), Some(-1e300));
     }
 }
