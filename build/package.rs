@@ -5,6 +5,7 @@
 //!   package-fmu                              build the .fmu next to the binary's target dir
 //!   package-fmu --write-model-description    regenerate modelDescription/modelDescription.xml
 //!   package-fmu --lib PATH --out PATH        explicit library and archive paths
+//!   package-fmu --variables-markdown         print the interface as the README's table
 
 use marine_diesel::fmi::model_description::model_description;
 use marine_diesel::fmi::osp::osp_model_description;
@@ -39,6 +40,10 @@ fn arg_value(args: &[String], flag: &str) -> Option<PathBuf> {
 
 fn run() -> Result<(), String> {
     let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.iter().any(|a| a == "--variables-markdown") {
+        print!("{}", marine_diesel::fmi::docs::markdown());
+        return Ok(());
+    }
     if args.iter().any(|a| a == "--write-model-description") {
         for (path, text) in [
             (COMMITTED_MD, model_description()),
@@ -93,7 +98,7 @@ fn pack(lib: &Path, out: &Path) -> Result<(), String> {
         ),
         (
             "documentation/index.html".into(),
-            documentation().into_bytes(),
+            marine_diesel::fmi::docs::html().into_bytes(),
         ),
     ];
     for (name, bytes) in entries {
@@ -110,37 +115,5 @@ fn resources_readme() -> String {
         "Resources of the {MODEL_IDENTIFIER} FMU (interface hash {:032x}).\n\
          The cylinder-pressure surrogate weights will be stored here.\n",
         guid::interface_hash(MODEL_IDENTIFIER, table())
-    )
-}
-
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-}
-
-/// A short page listing the interface, generated from the variable table.
-fn documentation() -> String {
-    let mut rows = String::new();
-    for v in table().variables() {
-        rows.push_str(&format!(
-            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-            escape(&v.name),
-            v.vr,
-            v.causality.as_str(),
-            v.quantity.unit().unwrap_or("1"),
-            escape(&v.description)
-        ));
-    }
-    format!(
-        "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{MODEL_IDENTIFIER}</title></head>\n<body>\n\
-         <h1>{MODEL_IDENTIFIER}</h1>\n\
-         <p>FMI 2.0 co-simulation model of the MAN B&amp;W 6S60MC marine two-stroke diesel \
-         (6 cylinders, 600 mm bore, 2292 mm stroke, 12 240 kW at 105 rpm): a mean value engine \
-         model with crank-angle cylinders sub-stepped inside each communication step. \
-         Any communication step size h &gt; 0 is accepted; parameters apply at \
-         fmi2ExitInitializationMode. Values are in SI units.</p>\n\
-         <table border=\"1\">\n<tr><th>Name</th><th>VR</th><th>Causality</th><th>Unit</th><th>Description</th></tr>\n\
-         {rows}</table>\n</body></html>\n"
     )
 }

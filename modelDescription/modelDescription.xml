@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MarineDiesel" guid="{ff0b3424-2fca-8f5e-97bf-c1952c67f883}" description="MAN B&amp;W 6S60MC marine two-stroke diesel: mean value engine model with crank-angle cylinders" version="0.1.0" license="MIT" generationTool="MarineDiesel package-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MarineDiesel" guid="{273f7070-8e74-8e45-b424-6354a49302bb}" description="MAN B&amp;W 6S60MC marine two-stroke diesel: mean value engine model with crank-angle cylinders" version="0.1.0" license="MIT" generationTool="MarineDiesel package-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MarineDiesel" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad/s">
@@ -35,6 +35,9 @@
       <BaseUnit m="-2" s="2"/>
       <DisplayUnit name="g/kWh" factor="3600000000"/>
     </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <SimpleType name="AngularVelocity">
@@ -64,6 +67,9 @@
     <SimpleType name="SpecificFuelConsumption">
       <Real quantity="SpecificFuelConsumption" unit="kg/J" displayUnit="g/kWh"/>
     </SimpleType>
+    <SimpleType name="Time">
+      <Real quantity="Time" unit="s"/>
+    </SimpleType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Calls that return fmi2Warning or fmi2Discard"/>
@@ -90,16 +96,22 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="initialSpeed" valueReference="12" description="Shaft speed at start" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm" start="10.995574287564276" min="0" max="15"/>
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm" start="10.995574287564276" min="0" max="12.042771838760874"/>
     </ScalarVariable>
     <ScalarVariable name="ambientTemperature" valueReference="13" description="Ambient (compressor inlet) air temperature" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="ThermodynamicTemperature" unit="K" displayUnit="degC" start="298.15" min="223.15" max="333.15"/>
+      <Real declaredType="ThermodynamicTemperature" unit="K" displayUnit="degC" start="298.15" min="250" max="330"/>
     </ScalarVariable>
     <ScalarVariable name="ambientPressure" valueReference="14" description="Ambient pressure" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Pressure" unit="Pa" displayUnit="bar" start="100000" min="80000" max="120000"/>
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar" start="100000" min="80000" max="110000"/>
     </ScalarVariable>
     <ScalarVariable name="coolingWaterTemperature" valueReference="15" description="Intercooler cooling water inlet temperature" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="ThermodynamicTemperature" unit="K" displayUnit="degC" start="298.15" min="273.15" max="333.15"/>
+      <Real declaredType="ThermodynamicTemperature" unit="K" displayUnit="degC" start="298.15" min="273" max="320"/>
+    </ScalarVariable>
+    <ScalarVariable name="governorGain" valueReference="16" description="PI governor gain: rack per unit relative speed error" causality="parameter" variability="fixed" initial="exact">
+      <Real start="15" min="0.1" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="governorIntegralTime" valueReference="17" description="PI governor integral time" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" unit="s" start="3" min="0.05" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="shaftSpeed" valueReference="100" description="Crankshaft speed" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm"/>
@@ -191,8 +203,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="10" dependencies=""/>
-      <Unknown index="11" dependencies=""/>
       <Unknown index="12" dependencies=""/>
       <Unknown index="13" dependencies=""/>
       <Unknown index="14" dependencies=""/>
@@ -220,10 +230,10 @@
       <Unknown index="36" dependencies=""/>
       <Unknown index="37" dependencies=""/>
       <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="10"/>
-      <Unknown index="11"/>
       <Unknown index="12"/>
       <Unknown index="13"/>
       <Unknown index="14"/>
@@ -251,6 +261,8 @@
       <Unknown index="36"/>
       <Unknown index="37"/>
       <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -17,6 +17,7 @@ pub mod mean_cylinder;
 pub mod params;
 pub mod propeller;
 pub mod receiver;
+pub mod report;
 pub mod shaft;
 pub mod snapshot;
 pub mod steady;

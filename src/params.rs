@@ -242,45 +242,36 @@ impl Default for EngineParams {
 impl EngineParams {
     /// Check the user-settable parameters; the message names the offending field and its range.
     pub fn validate(&self) -> Result<(), String> {
+        use limits::*;
         let ranges = [
-            (
-                "initial_speed",
-                self.initial_speed,
-                0.0,
-                115.0 * PI / 30.0,
-                "rad/s (0..115 rpm)",
-            ),
+            ("initial_speed", self.initial_speed, INITIAL_SPEED, "rad/s"),
             (
                 "ambient_temperature",
                 self.ambient_temperature,
-                250.0,
-                330.0,
+                AMBIENT_TEMPERATURE,
                 "K",
             ),
             (
                 "ambient_pressure",
                 self.ambient_pressure,
-                0.8e5,
-                1.1e5,
+                AMBIENT_PRESSURE,
                 "Pa",
             ),
             (
                 "cooling_water_temperature",
                 self.cooling_water_temperature,
-                273.0,
-                320.0,
+                COOLING_WATER_TEMPERATURE,
                 "K",
             ),
-            ("governor_gain", self.governor_gain, 0.1, 100.0, "-"),
+            ("governor_gain", self.governor_gain, GOVERNOR_GAIN, "-"),
             (
                 "governor_integral_time",
                 self.governor_integral_time,
-                0.05,
-                100.0,
+                GOVERNOR_INTEGRAL_TIME,
                 "s",
             ),
         ];
-        for (name, v, lo, hi, unit) in ranges {
+        for (name, v, (lo, hi), unit) in ranges {
             if !v.is_finite() {
                 return Err(format!("{name} = {v} is not finite"));
             }
@@ -290,6 +281,20 @@ impl EngineParams {
         }
         Ok(())
     }
+}
+
+/// The ranges `validate` accepts for the user-settable parameters (SI units). The FMU's variable
+/// table declares the same ranges, so an importer is told them before it sets anything.
+pub mod limits {
+    use std::f64::consts::PI;
+    /// 0..115 rpm.
+    pub const INITIAL_SPEED: (f64, f64) = (0.0, 115.0 * PI / 30.0);
+    /// -23 to +57 degC: the ambient range of the engine's sea trials and ISO correction.
+    pub const AMBIENT_TEMPERATURE: (f64, f64) = (250.0, 330.0);
+    pub const AMBIENT_PRESSURE: (f64, f64) = (0.8e5, 1.1e5);
+    pub const COOLING_WATER_TEMPERATURE: (f64, f64) = (273.0, 320.0);
+    pub const GOVERNOR_GAIN: (f64, f64) = (0.1, 100.0);
+    pub const GOVERNOR_INTEGRAL_TIME: (f64, f64) = (0.05, 100.0);
 }
 
 impl Snapshot for EngineParams {

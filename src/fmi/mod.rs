@@ -10,6 +10,7 @@
 //! exported-symbol count and, where fmpy is installed, `fmpy validate` and a 300 s run.
 
 pub mod clock;
+pub mod docs;
 pub mod ffi;
 pub mod guid;
 pub mod instance;

@@ -12,6 +12,7 @@
 //! 200..=249 Boolean outputs, 1000 + 100*k + i the k-th per-cylinder quantity of cylinder i.
 
 use super::units::Quantity;
+use crate::params::limits;
 use crate::{Engine, EngineParams};
 use std::collections::HashMap;
 use std::sync::OnceLock;
@@ -344,7 +345,7 @@ fn build() -> Table {
         AngularVelocity,
         rpm,
         "Shaft speed at start",
-        (0.0, 15.0),
+        limits::INITIAL_SPEED,
         |e, _| e.params.initial_speed,
         |e, _, v| e.params.initial_speed = v,
     ));
@@ -355,7 +356,7 @@ fn build() -> Table {
         Temperature,
         degc,
         "Ambient (compressor inlet) air temperature",
-        (223.15, 333.15),
+        limits::AMBIENT_TEMPERATURE,
         |e, _| e.params.ambient_temperature,
         |e, _, v| e.params.ambient_temperature = v,
     ));
@@ -366,7 +367,7 @@ fn build() -> Table {
         Pressure,
         bar,
         "Ambient pressure",
-        (0.8e5, 1.2e5),
+        limits::AMBIENT_PRESSURE,
         |e, _| e.params.ambient_pressure,
         |e, _, v| e.params.ambient_pressure = v,
     ));
@@ -377,9 +378,31 @@ fn build() -> Table {
         Temperature,
         degc,
         "Intercooler cooling water inlet temperature",
-        (273.15, 333.15),
+        limits::COOLING_WATER_TEMPERATURE,
         |e, _| e.params.cooling_water_temperature,
         |e, _, v| e.params.cooling_water_temperature = v,
+    ));
+    t.push(real_settable(
+        16,
+        "governorGain",
+        Parameter,
+        Dimensionless,
+        None,
+        "PI governor gain: rack per unit relative speed error",
+        limits::GOVERNOR_GAIN,
+        |e, _| e.params.governor_gain,
+        |e, _, v| e.params.governor_gain = v,
+    ));
+    t.push(real_settable(
+        17,
+        "governorIntegralTime",
+        Parameter,
+        Time,
+        None,
+        "PI governor integral time",
+        limits::GOVERNOR_INTEGRAL_TIME,
+        |e, _| e.params.governor_integral_time,
+        |e, _, v| e.params.governor_integral_time = v,
     ));
 
     // Real outputs.

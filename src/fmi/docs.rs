@@ -1,0 +1,79 @@
+//! Human-readable listings of the interface, generated from the variable table: the FMU's
+//! `documentation/index.html` and the README's variable table (a test keeps that copy equal).
+
+use super::variables::{table, Variable};
+use super::MODEL_IDENTIFIER;
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+fn unit(v: &Variable) -> String {
+    let base = v.quantity.unit().unwrap_or("1");
+    match v.display_unit {
+        Some(d) if d != base => format!("{base} ({d})"),
+        _ => base.to_string(),
+    }
+}
+
+fn range(v: &Variable) -> String {
+    match v.range() {
+        (Some(lo), Some(hi)) => format!("{lo} .. {hi}"),
+        _ => String::new(),
+    }
+}
+
+/// A short HTML page listing the interface.
+pub fn html() -> String {
+    let mut rows = String::new();
+    for v in table().variables() {
+        rows.push_str(&format!(
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            escape(&v.name),
+            v.vr,
+            v.causality.as_str(),
+            escape(&unit(v)),
+            escape(&v.description)
+        ));
+    }
+    format!(
+        "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{MODEL_IDENTIFIER}</title></head>\n<body>\n\
+         <h1>{MODEL_IDENTIFIER}</h1>\n\
+         <p>FMI 2.0 co-simulation model of the MAN B&amp;W 6S60MC marine two-stroke diesel \
+         (6 cylinders, 600 mm bore, 2292 mm stroke, 12 240 kW at 105 rpm): a mean value engine \
+         model with crank-angle cylinders sub-stepped inside each communication step. \
+         Any communication step size h &gt; 0 is accepted; parameters apply at \
+         fmi2ExitInitializationMode. Values are in SI units.</p>\n\
+         <table border=\"1\">\n<tr><th>Name</th><th>VR</th><th>Causality</th><th>Unit (display)</th><th>Description</th></tr>\n\
+         {rows}</table>\n</body></html>\n"
+    )
+}
+
+/// The interface as a Markdown table; per-cylinder variables are listed once, for `cylinder[i]`.
+pub fn markdown() -> String {
+    let mut out = String::from(
+        "| name | causality | unit (display) | range | description |\n|---|---|---|---|---|\n",
+    );
+    let mut seen = std::collections::HashSet::new();
+    for v in table().variables() {
+        let name = match v.name.split_once("].") {
+            Some((_, field)) if v.name.starts_with("cylinder[") => {
+                format!("cylinder[i].{field} (i = 1..6)")
+            }
+            _ => v.name.clone(),
+        };
+        if !seen.insert(name.clone()) {
+            continue;
+        }
+        out.push_str(&format!(
+            "| `{name}` | {} | {} | {} | {} |\n",
+            v.causality.as_str(),
+            unit(v),
+            range(v),
+            v.description.replace('|', "/")
+        ));
+    }
+    out
+}
