@@ -8,7 +8,10 @@ use marine_diesel::EngineParams;
 fn block<'a>(readme: &'a str, name: &str) -> &'a str {
     let open = format!("<!-- {name} -->\n");
     let close = format!("<!-- /{name} -->");
-    let start = readme.find(&open).unwrap_or_else(|| panic!("README has no {open}")) + open.len();
+    let start = readme
+        .find(&open)
+        .unwrap_or_else(|| panic!("README has no {open}"))
+        + open.len();
     let end = readme[start..].find(&close).expect("closing marker") + start;
     &readme[start..end]
 }
