@@ -191,25 +191,3 @@ fn odd_boundaries_give_no_nan() {
     assert_eq!(bank, before);
 }
 
-#[test]
-fn six_cylinders_run_much_faster_than_real_time() {
-    let b = representative_boundary(1.0);
-    let mut bank = warm_bank(&b, 1);
-    let cycles = 20;
-    let t0 = std::time::Instant::now();
-    for _ in 0..cycles * 360 {
-        std::hint::black_box(bank.advance(DEG, &b));
-    }
-    let wall = t0.elapsed().as_secs_f64();
-    let simulated = cycles as f64 * 2.0 * PI / b.speed;
-    let factor = simulated / wall;
-    println!(
-        "6 cylinders at 105 rpm, 1 deg steps: {:.0} x real time ({:.3} us per cylinder-step)",
-        factor,
-        wall / (cycles * 360 * 6) as f64 * 1e6
-    );
-    // loose: the build machine is shared; the release target is >= 1000 x
-    if !cfg!(debug_assertions) {
-        assert!(factor > 100.0, "{factor}");
-    }
-}

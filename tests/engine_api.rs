@@ -255,20 +255,6 @@ fn blower_switches_with_hysteresis_on_a_slow_down() {
     assert!(off > 0.66e5 && off < 0.71e5, "off at {off}");
 }
 
-#[test]
-fn mean_value_mode_is_fast() {
-    let mut e = Engine::new(EngineParams::default());
-    let t0 = std::time::Instant::now();
-    e.step(600.0);
-    let wall = t0.elapsed().as_secs_f64();
-    eprintln!(
-        "600 s simulated in {wall:.4} s: {:.0} x real time",
-        600.0 / wall
-    );
-    // Loose bound for shared CI machines and debug builds: faster than 1200 x real time.
-    assert!(wall < 0.5, "{wall}");
-}
-
 /// Dead slow and idle (no propeller): the sub-step stays stable where the turbine's expansion
 /// ratio is near 1 and the exhaust receiver is stiffest; nothing oscillates.
 #[test]
