@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MarineDiesel" guid="{ff0b3424-2fca-8f5e-97bf-c1952c67f883}" description="MAN B&amp;W 6S60MC marine two-stroke diesel: mean value engine model with crank-angle cylinders" version="0.1.0" license="MIT" generationTool="MarineDiesel package-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MarineDiesel" guid="{ff0b3424-2fca-8f5e-97bf-c1952c67f883}" description="MAN B&amp;W 6S60MC marine two-stroke diesel: mean value engine model with crank-angle cylinders. fmi2DoStep accepts communication steps up to 3600 s (longer ones: fmi2Error, split them)." version="0.1.0" license="MIT" generationTool="MarineDiesel package-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MarineDiesel" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad/s">
@@ -75,7 +75,7 @@
   <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
   <ModelVariables>
     <ScalarVariable name="fuelIndex" valueReference="1" description="Fuel index (rack), 1 = rated fuel per cycle; with the governor on, the upper rack limit" causality="input" variability="continuous">
-      <Real start="1" min="0" max="1.1"/>
+      <Real start="1.0000432053916009" min="0" max="1.1"/>
     </ScalarVariable>
     <ScalarVariable name="loadTorque" valueReference="2" description="External load torque on the shaft (added to the propeller law if enabled)" causality="input" variability="continuous">
       <Real declaredType="Torque" unit="N.m" start="0" min="-10000000" max="10000000"/>
@@ -90,16 +90,16 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="initialSpeed" valueReference="12" description="Shaft speed at start" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm" start="10.995574287564276" min="0" max="15"/>
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm" start="10.995574287564276" min="0" max="12.042771838760874"/>
     </ScalarVariable>
     <ScalarVariable name="ambientTemperature" valueReference="13" description="Ambient (compressor inlet) air temperature" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="ThermodynamicTemperature" unit="K" displayUnit="degC" start="298.15" min="223.15" max="333.15"/>
+      <Real declaredType="ThermodynamicTemperature" unit="K" displayUnit="degC" start="298.15" min="250" max="330"/>
     </ScalarVariable>
     <ScalarVariable name="ambientPressure" valueReference="14" description="Ambient pressure" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Pressure" unit="Pa" displayUnit="bar" start="100000" min="80000" max="120000"/>
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar" start="100000" min="80000" max="110000"/>
     </ScalarVariable>
     <ScalarVariable name="coolingWaterTemperature" valueReference="15" description="Intercooler cooling water inlet temperature" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="ThermodynamicTemperature" unit="K" displayUnit="degC" start="298.15" min="273.15" max="333.15"/>
+      <Real declaredType="ThermodynamicTemperature" unit="K" displayUnit="degC" start="298.15" min="273" max="320"/>
     </ScalarVariable>
     <ScalarVariable name="shaftSpeed" valueReference="100" description="Crankshaft speed" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm"/>

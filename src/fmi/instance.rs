@@ -122,6 +122,12 @@ pub struct Instance {
 
 type R = Result<(), Fmi2Status>;
 
+/// The longest communication step fmi2DoStep accepts, s. The engine integrates with fixed
+/// 50 ms sub-steps, so one hour is 72 000 sub-steps (well under a second of CPU); a longer
+/// step (1e6 s would block the importer for half a minute) is refused with fmi2Error and a log
+/// line telling the importer to split it. Stated in the model description's description.
+pub const MAX_COMMUNICATION_STEP: f64 = 3600.0;
+
 impl Instance {
     pub fn new(log: Logger, resources: Option<PathBuf>, interface_hash: u128) -> Instance {
         Instance {
@@ -407,6 +413,15 @@ impl Instance {
                 &format!("{NAME}: communicationStepSize = {h} must be finite and > 0"),
             ));
         }
+        if h > MAX_COMMUNICATION_STEP {
+            return Err(self.fail(
+                Fmi2Status::Error,
+                &format!(
+                    "{NAME}: communicationStepSize = {h} s exceeds the maximum of \
+                     {MAX_COMMUNICATION_STEP} s; split it into shorter steps"
+                ),
+            ));
+        }
         if !t.is_finite() || !self.sim.clock.matches(t) {
             return Err(self.fail(
                 Fmi2Status::Error,
@@ -593,6 +608,11 @@ mod tests {
         i.exit_initialization_mode().unwrap();
         assert_eq!(i.mode(), Mode::StepComplete);
         i.do_step(0.0, 0.01).unwrap();
+        assert_eq!(
+            i.do_step(0.01, MAX_COMMUNICATION_STEP * 1.0001),
+            Err(Fmi2Status::Error)
+        );
+        assert_eq!(i.last_successful_time(), 0.01);
         assert_eq!(
             i.set_real(&[vr("initialSpeed")], &[10.0]),
             Err(Fmi2Status::Error)

@@ -63,11 +63,22 @@ fn write(t: &Table) -> io::Result<Vec<u8>> {
             ("guid", guid::format_uuid(hash)),
             (
                 "description",
-                s("MAN B&W 6S60MC marine two-stroke diesel: mean value engine model with crank-angle cylinders"),
+                format!(
+                    "MAN B&W 6S60MC marine two-stroke diesel: mean value engine model with \
+                     crank-angle cylinders. fmi2DoStep accepts communication steps up to {} s \
+                     (longer ones: fmi2Error, split them).",
+                    super::instance::MAX_COMMUNICATION_STEP
+                ),
             ),
             ("version", s(env!("CARGO_PKG_VERSION"))),
             ("license", s(env!("CARGO_PKG_LICENSE"))),
-            ("generationTool", s(concat!("MarineDiesel package-fmu ", env!("CARGO_PKG_VERSION")))),
+            (
+                "generationTool",
+                s(concat!(
+                    "MarineDiesel package-fmu ",
+                    env!("CARGO_PKG_VERSION")
+                )),
+            ),
             ("variableNamingConvention", s("structured")),
             ("numberOfEventIndicators", s(0)),
         ],

@@ -88,13 +88,37 @@ pub fn deserialize(
     }
     let code = u32::from_le_bytes(bytes[28..32].try_into().unwrap_or_default());
     let mode = Mode::from_code(code).ok_or_else(|| format!("invalid mode code {code}"))?;
+    if matches!(
+        mode,
+        Mode::Fatal | Mode::StepInProgress | Mode::StepFailed | Mode::StepCanceled
+    ) {
+        return Err(format!("mode {mode:?} cannot be restored"));
+    }
     let mut sim = template.clone();
     snapshot::from_bytes(&mut sim, &bytes[HEADER_LEN..]).map_err(|e| e.to_string())?;
-    if !sim.clock.now().is_finite() {
-        return Err("FMU state holds a non-finite time".into());
+    // Corrupt bytes must not smuggle a NaN to an output or an invalid parameter to the engine.
+    let mut finite = AllFinite(true);
+    sim.clone().visit(&mut finite);
+    if !finite.0 {
+        return Err("FMU state holds a non-finite number".into());
     }
+    sim.engine
+        .params
+        .validate()
+        .map_err(|e| format!("FMU state holds invalid parameters: {e}"))?;
     sim.mode = mode;
     Ok(sim)
+}
+
+/// Visits a state and notes whether every number in it is finite.
+struct AllFinite(bool);
+
+impl Slots for AllFinite {
+    fn f64(&mut self, v: &mut f64) {
+        self.0 &= v.is_finite();
+    }
+    fn bool(&mut self, _: &mut bool) {}
+    fn u64(&mut self, _: &mut u64) {}
 }
 
 #[cfg(test)]
@@ -135,5 +159,34 @@ mod tests {
         let mut bad = bytes.clone();
         bad[HEADER_LEN] ^= 1;
         assert!(deserialize(&bad, 7, &template).is_err(), "bad inner magic");
+        let mut bad = bytes.clone();
+        bad[28..32].copy_from_slice(&Mode::Fatal.code().to_le_bytes());
+        assert!(deserialize(&bad, 7, &template).is_err(), "fatal mode");
+    }
+
+    /// Regression: a state whose bytes were flipped into a NaN (or an out-of-range parameter)
+    /// used to be accepted, and fmi2GetReal then returned the NaN.
+    #[test]
+    fn non_finite_numbers_and_invalid_parameters_are_rejected() {
+        let s = sim();
+        let bytes = serialize(&s, 7);
+        let template = sim();
+        // The snapshot body: 20 bytes of its own header, then 8-byte words (clock first).
+        let word = |k: usize| HEADER_LEN + 20 + 8 * k;
+        let n_words = (bytes.len() - HEADER_LEN - 20) / 8;
+        let mut rejected = 0;
+        for k in 0..n_words {
+            let mut bad = bytes.clone();
+            bad[word(k)..word(k) + 8].copy_from_slice(&f64::NAN.to_bits().to_le_bytes());
+            match deserialize(&bad, 7, &template) {
+                Err(_) => rejected += 1,
+                Ok(back) => panic!("word {k}: NaN accepted: {:?}", back.clock),
+            }
+        }
+        // Words that hold booleans reject NaN bits as a bad boolean; all must be refused.
+        assert_eq!(rejected, n_words);
+        let mut p = s.clone();
+        p.engine.params.ambient_pressure = 5.0e5;
+        assert!(deserialize(&serialize(&p, 7), 7, &template).is_err());
     }
 }

@@ -344,7 +344,9 @@ fn build() -> Table {
         AngularVelocity,
         rpm,
         "Shaft speed at start",
-        (0.0, 15.0),
+        // The ranges of the parameters are those of `EngineParams::validate`: a value the
+        // table accepts must not be refused at fmi2ExitInitializationMode.
+        (0.0, 115.0 * std::f64::consts::PI / 30.0),
         |e, _| e.params.initial_speed,
         |e, _, v| e.params.initial_speed = v,
     ));
@@ -355,7 +357,7 @@ fn build() -> Table {
         Temperature,
         degc,
         "Ambient (compressor inlet) air temperature",
-        (223.15, 333.15),
+        (250.0, 330.0),
         |e, _| e.params.ambient_temperature,
         |e, _, v| e.params.ambient_temperature = v,
     ));
@@ -366,7 +368,7 @@ fn build() -> Table {
         Pressure,
         bar,
         "Ambient pressure",
-        (0.8e5, 1.2e5),
+        (0.8e5, 1.1e5),
         |e, _| e.params.ambient_pressure,
         |e, _, v| e.params.ambient_pressure = v,
     ));
@@ -377,7 +379,7 @@ fn build() -> Table {
         Temperature,
         degc,
         "Intercooler cooling water inlet temperature",
-        (273.15, 333.15),
+        (273.0, 320.0),
         |e, _| e.params.cooling_water_temperature,
         |e, _, v| e.params.cooling_water_temperature = v,
     ));
@@ -715,6 +717,35 @@ mod tests {
             match v.access {
                 Access::Real { get, .. } => assert_eq!(get(&e, v.index), i as f64),
                 Access::Boolean { .. } => panic!("Real expected"),
+            }
+        }
+    }
+
+    /// Regression: the table once allowed 223..333 K ambient and 1.2 bar, which the engine
+    /// refused at fmi2ExitInitializationMode; every in-range parameter must be accepted.
+    #[test]
+    fn parameter_ranges_are_the_engines() {
+        for v in table().variables() {
+            if v.causality != Causality::Parameter {
+                continue;
+            }
+            if let Access::Real {
+                set: Some(set),
+                min: Some(lo),
+                max: Some(hi),
+                ..
+            } = v.access
+            {
+                for x in [lo, hi] {
+                    let mut e = Engine::new(EngineParams::default());
+                    set(&mut e, v.index, x);
+                    assert!(e.params.validate().is_ok(), "{} = {x}", v.name);
+                }
+                for x in [lo - 1e-6 * lo.abs().max(1.0), hi + 1e-6 * hi.abs()] {
+                    let mut e = Engine::new(EngineParams::default());
+                    set(&mut e, v.index, x);
+                    assert!(e.params.validate().is_err(), "{} = {x}", v.name);
+                }
             }
         }
     }
