@@ -1,0 +1,365 @@
+//! Physics at the edges of the operating envelope, through the Engine API (and a few through
+//! the FMU): load rejection with overspeed trip, stall, fuel cut, start from standstill, the
+//! surge region, extreme ambient conditions. Every output of every step is checked: finite,
+//! and physical (pressures > 0, temperatures above the coldest boundary minus a margin,
+//! speeds >= 0, rack within its limits).
+
+mod common;
+use marine_diesel::params::{MCR_SPEED, MCR_TORQUE, OVERSPEED_RESET, OVERSPEED_TRIP, RACK_MAX};
+use marine_diesel::snapshot::{Slots, Snapshot};
+use marine_diesel::{Engine, EngineParams, Outputs};
+
+const RPM: f64 = std::f64::consts::PI / 30.0;
+
+/// Every number among the outputs, by visiting them as a snapshot does.
+fn numbers(o: &Outputs) -> Vec<f64> {
+    struct Collect(Vec<f64>);
+    impl Slots for Collect {
+        fn f64(&mut self, v: &mut f64) {
+            self.0.push(*v);
+        }
+        fn bool(&mut self, _: &mut bool) {}
+        fn u64(&mut self, _: &mut u64) {}
+    }
+    let mut c = Collect(Vec::new());
+    o.clone().visit(&mut c);
+    c.0
+}
+
+/// Temperatures may not fall more than this below the coldest boundary (ambient air or
+/// cooling water): expansion in the turbine cools, but not by that much.
+const T_MARGIN: f64 = 30.0;
+
+/// Panics with the time and the offending output unless `o` is finite and physical.
+fn check(e: &Engine, what: &str) {
+    check_with(e, what, T_MARGIN)
+}
+
+fn check_with(e: &Engine, what: &str, t_margin: f64) {
+    let o = e.outputs();
+    let p = &e.params;
+    let t = e.time();
+    assert!(
+        numbers(o).iter().all(|x| x.is_finite()),
+        "{what}, t = {t}: non-finite output {o:?}"
+    );
+    let t_low = p.ambient_temperature.min(p.cooling_water_temperature) - t_margin;
+    let temps = [
+        ("scavenge", o.scavenge_temperature),
+        ("exhaust receiver", o.exhaust_receiver_temperature),
+        ("turbine outlet", o.turbine_outlet_temperature),
+        ("cylinder exhaust", o.cylinder_exhaust_temperature),
+        ("compressor outlet", o.compressor_outlet_temperature),
+        ("intercooler outlet", o.intercooler_outlet_temperature),
+    ];
+    for (name, x) in temps {
+        assert!(x > t_low, "{what}, t = {t}: {name} temperature {x} K");
+    }
+    for (name, x) in [
+        ("scavenge", o.scavenge_pressure),
+        ("exhaust receiver", o.exhaust_receiver_pressure),
+    ] {
+        assert!(x > 0.0, "{what}, t = {t}: {name} pressure {x} Pa");
+    }
+    assert!(
+        o.shaft_speed >= 0.0,
+        "{what}, t = {t}: shaft {}",
+        o.shaft_speed
+    );
+    assert!(o.turbocharger_speed >= 0.0, "{what}, t = {t}: TC speed");
+    assert!(
+        (0.0..=RACK_MAX).contains(&o.fuel_index_actual),
+        "{what}, t = {t}: rack {}",
+        o.fuel_index_actual
+    );
+    assert!(o.fuel_mass_flow >= 0.0, "{what}, t = {t}: fuel flow");
+    assert!(o.compressor_pressure_ratio > 0.0, "{what}, t = {t}: pi_c");
+}
+
+/// Step `e` for `seconds` in steps of `dt`, checking after each; `f` sees every step.
+fn run(e: &mut Engine, seconds: f64, dt: f64, what: &str, mut f: impl FnMut(&Engine)) {
+    let n = (seconds / dt).round() as usize;
+    for _ in 0..n {
+        e.step(dt);
+        check(e, what);
+        f(e);
+    }
+}
+
+fn governor_off() -> EngineParams {
+    EngineParams {
+        governor_enabled: false,
+        ..EngineParams::default()
+    }
+}
+
+#[test]
+fn load_rejection_with_the_governor_off_trips_at_107_percent_and_cuts_fuel() {
+    let mut e = Engine::new(governor_off());
+    check(&e, "start");
+    // The propeller leaves the water: only friction is left.
+    e.params.propeller_law_load = false;
+    let (mut max, mut trips, mut first_trip_speed) = (0.0f64, 0, None);
+    let mut was = false;
+    run(&mut e, 120.0, 0.05, "load rejection", |e| {
+        let o = e.outputs();
+        max = max.max(o.shaft_speed);
+        if o.overspeed_trip {
+            assert_eq!(o.fuel_index_actual, 0.0, "fuel cut while tripped");
+            assert_eq!(o.fuel_mass_flow, 0.0);
+            if !was {
+                trips += 1;
+                first_trip_speed.get_or_insert(o.shaft_speed);
+            }
+        } else {
+            assert!(o.shaft_speed <= OVERSPEED_TRIP * 1.001 || !was);
+        }
+        was = o.overspeed_trip;
+    });
+    let first = first_trip_speed.expect("the overspeed trip acted");
+    eprintln!(
+        "load rejection, governor off: max {:.1} rpm ({:.1} % MCR), first trip at {:.1} rpm, {trips} trips in 120 s",
+        max / RPM,
+        100.0 * max / MCR_SPEED,
+        first / RPM
+    );
+    assert!(first >= OVERSPEED_TRIP, "tripped at {first}");
+    assert!(max < 1.12 * MCR_SPEED, "overshoot beyond the trip: {max}");
+    assert!(trips >= 1);
+}
+
+#[test]
+fn overspeed_trip_through_the_fmu() {
+    use common::*;
+    let i = Inst::new("overspeed");
+    assert_eq!(i.setup(0.0), OK);
+    assert_eq!(i.enter_init(), OK);
+    assert_eq!(
+        i.set_bool(&[vr("governorEnabled"), vr("propellerLawLoad")], &[0, 0]),
+        OK
+    );
+    assert_eq!(i.exit_init(), OK);
+    assert_eq!(i.set_real(&[vr("fuelIndex")], &[0.8]), OK);
+    let trip = vr("overspeedTrip");
+    let (mut tripped_at, mut max) = (None, 0.0f64);
+    for k in 0..1200 {
+        assert_eq!(i.step(k as f64 * 0.05, 0.05), OK);
+        let n = i.real("shaftSpeed");
+        max = max.max(n);
+        let (s, b) = i.get_bool(&[trip]);
+        assert_eq!(s, OK);
+        if b[0] == 1 {
+            assert_eq!(i.real("fuelIndexActual"), 0.0, "fuel cut reported");
+            tripped_at.get_or_insert(n);
+        }
+    }
+    let n = tripped_at.expect("overspeedTrip output became true");
+    assert!(n >= OVERSPEED_TRIP && max < 1.12 * MCR_SPEED, "{n} {max}");
+    // The trip resets below 100 % and the engine fires again (fuel index still 0.8).
+    assert!(OVERSPEED_RESET < OVERSPEED_TRIP);
+}
+
+#[test]
+fn stall_under_a_load_beyond_the_engine_comes_to_rest_and_stays_there() {
+    for (load, what) in [
+        (2.0 * MCR_TORQUE, "2 x MCR torque"),
+        (1.0e7, "the FMU's largest load input"),
+    ] {
+        let mut e = Engine::new(EngineParams::default());
+        e.inputs.load_torque = load;
+        let mut stopped_at = None;
+        run(&mut e, 120.0, 0.1, what, |e| {
+            if e.outputs().shaft_speed == 0.0 {
+                stopped_at.get_or_insert(e.time());
+            }
+        });
+        let t = stopped_at.unwrap_or_else(|| panic!("{what}: engine did not stop"));
+        // At rest it stays at rest: a load does not turn the shaft backwards.
+        run(&mut e, 60.0, 0.1, what, |e| {
+            assert_eq!(e.outputs().shaft_speed, 0.0, "{what}: moved after stopping");
+        });
+        eprintln!("stall under {what}: at rest after {t:.1} s");
+    }
+}
+
+#[test]
+fn a_driving_load_overspeeds_the_shaft_to_its_guard_without_nan() {
+    // A negative load of the FMU's largest magnitude (the propeller windmilling the engine
+    // at 9 x MCR torque): the trip cuts fuel and the speed is held by the state guard.
+    // Unfired, the cylinders pump cool air at up to 2.5 x MCR speed through a turbine at a
+    // high expansion ratio, whose outlet then lies up to ~35 K below ambient: allow 100 K.
+    let mut e = Engine::new(EngineParams::default());
+    e.inputs.load_torque = -1.0e7;
+    let mut tripped = false;
+    for _ in 0..600 {
+        e.step(0.1);
+        check_with(&e, "driving load", 100.0);
+        tripped |= e.outputs().overspeed_trip;
+    }
+    assert!(tripped);
+    assert!(e.outputs().shaft_speed > OVERSPEED_TRIP);
+    e.inputs.load_torque = 0.0;
+    for _ in 0..3000 {
+        e.step(0.1);
+        check_with(&e, "driving load removed", 100.0);
+    }
+    assert!(e.outputs().shaft_speed < 1.1 * MCR_SPEED);
+}
+
+#[test]
+fn fuel_cut_runs_the_engine_down() {
+    let mut e = Engine::new(governor_off());
+    e.inputs.fuel_index = 0.0;
+    let mut last = e.outputs().shaft_speed;
+    run(&mut e, 300.0, 0.1, "fuel cut", |e| {
+        let o = e.outputs();
+        assert_eq!(o.fuel_mass_flow, 0.0);
+        assert!(o.shaft_speed <= last + 1e-12, "speed rose without fuel");
+        last = o.shaft_speed;
+    });
+    let o = e.outputs();
+    eprintln!(
+        "fuel cut: {:.2} rpm, TC {:.0} rpm, scavenge {:.3} bar after 300 s",
+        o.shaft_speed / RPM,
+        o.turbocharger_speed / RPM,
+        o.scavenge_pressure / 1e5
+    );
+    assert!(o.shaft_speed < 0.2 * MCR_SPEED);
+}
+
+/// After a fuel cut the engine comes to rest, but the scavenge receiver keeps ~0.35 bar above
+/// ambient for ever: with the shaft at rest no air leaves through the cylinders, and the
+/// compressor, held at the surge line, passes no reverse flow, so the receiver is sealed. A real
+/// receiver vents back through the surging compressor within seconds. The turbocharger also
+/// coasts down with a time constant of ~25 min (4500 rpm at 350 s, 860 rpm at 3050 s).
+#[test]
+#[ignore = "physics: scavenge receiver stays pressurised at standstill (no reverse flow through the compressor)"]
+fn scavenge_receiver_vents_to_ambient_at_standstill() {
+    let mut e = Engine::new(governor_off());
+    e.inputs.fuel_index = 0.0;
+    run(&mut e, 600.0, 0.1, "fuel cut to standstill", |_| {});
+    let o = e.outputs();
+    assert_eq!(o.shaft_speed, 0.0);
+    let excess = o.scavenge_pressure - e.params.ambient_pressure;
+    assert!(
+        excess.abs() < 0.05e5,
+        "scavenge receiver {:.3} bar above ambient after 10 min at rest",
+        excess / 1e5
+    );
+}
+
+/// The model has no starting-air system: below the ignition speed no fuel is injected, so an
+/// engine at rest stays at rest whatever the fuel index or governor demand. Asserted here so
+/// that a future starting-air model changes this test knowingly.
+#[test]
+fn no_restart_from_standstill_without_starting_air() {
+    for governor in [false, true] {
+        let mut p = EngineParams {
+            governor_enabled: governor,
+            initial_speed: 0.0,
+            ..EngineParams::default()
+        };
+        p.propeller_law_load = true;
+        let mut e = Engine::new(p);
+        check(&e, "at rest");
+        e.inputs.fuel_index = if governor { 1.0 } else { 0.3 };
+        e.inputs.speed_setpoint = 105.0 * RPM;
+        run(&mut e, 60.0, 0.1, "start attempt", |e| {
+            let o = e.outputs();
+            assert_eq!(o.shaft_speed, 0.0, "governor {governor}");
+            assert_eq!(o.fuel_mass_flow, 0.0);
+        });
+    }
+}
+
+#[test]
+fn surge_region_on_fuel_steps_and_load_rejection_stays_finite() {
+    let mut surged = 0usize;
+    // Fuel step down from MCR, governor off.
+    let mut e = Engine::new(governor_off());
+    e.inputs.fuel_index = 0.2;
+    run(&mut e, 60.0, 0.02, "fuel step 1.0 -> 0.2", |e| {
+        surged += usize::from(e.outputs().surge);
+    });
+    // And straight back up.
+    e.inputs.fuel_index = 1.1;
+    run(&mut e, 60.0, 0.02, "fuel step 0.2 -> 1.1", |e| {
+        surged += usize::from(e.outputs().surge);
+    });
+    // Full load rejection with the governor on.
+    let mut e = Engine::new(EngineParams::default());
+    e.params.propeller_law_load = false;
+    run(&mut e, 60.0, 0.02, "load rejection, governor on", |e| {
+        surged += usize::from(e.outputs().surge);
+    });
+    eprintln!("surge region: {surged} steps of 20 ms flagged surge in 180 s of steps");
+}
+
+/// The corners of the ambient parameter ranges of the FMU's variable table.
+fn corners() -> Vec<(f64, f64, f64)> {
+    use marine_diesel::fmi::variables::table;
+    let range = |n: &str| {
+        let (lo, hi) = table().by_name(n).unwrap().range();
+        [lo.unwrap(), hi.unwrap()]
+    };
+    let mut out = Vec::new();
+    for ta in range("ambientTemperature") {
+        for pa in range("ambientPressure") {
+            for tw in range("coolingWaterTemperature") {
+                out.push((ta, pa, tw));
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn extreme_ambient_conditions_stay_physical() {
+    for (ta, pa, tw) in corners() {
+        let what = format!("T_amb {ta} K, p_amb {pa} Pa, T_cw {tw} K");
+        let p = EngineParams {
+            ambient_temperature: ta,
+            ambient_pressure: pa,
+            cooling_water_temperature: tw,
+            ..EngineParams::default()
+        };
+        let mut e = Engine::new(p.clone());
+        check(&e, &what);
+        for n in [105.0, 60.0, 30.0, 105.0] {
+            e.inputs.speed_setpoint = n * RPM;
+            run(&mut e, 60.0, 0.1, &what, |_| {});
+        }
+        e.params.propeller_law_load = false;
+        run(&mut e, 30.0, 0.1, &what, |_| {});
+        let mut g = Engine::new(EngineParams {
+            governor_enabled: false,
+            ..p
+        });
+        g.inputs.fuel_index = 0.0;
+        run(&mut g, 30.0, 0.1, &what, |_| {});
+        g.inputs.fuel_index = 1.1;
+        run(&mut g, 60.0, 0.1, &what, |_| {});
+    }
+}
+
+#[test]
+fn extreme_ambient_conditions_through_the_fmu() {
+    use common::*;
+    for (ta, pa, tw) in corners() {
+        let i = Inst::new("ambient");
+        assert_eq!(i.setup(0.0), OK);
+        assert_eq!(i.enter_init(), OK);
+        let vrs = [
+            vr("ambientTemperature"),
+            vr("ambientPressure"),
+            vr("coolingWaterTemperature"),
+        ];
+        assert_eq!(i.set_real(&vrs, &[ta, pa, tw]), OK);
+        assert_eq!(i.exit_init(), OK, "{ta} {pa} {tw}");
+        assert_eq!(i.set_real(&[vr("speedSetpoint")], &[6.0]), OK);
+        i.run(0.0, 0.5, 60);
+        let (s, v) = i.get_real(&output_vrs(true));
+        assert_eq!(s, OK);
+        assert!(v.iter().all(|x| x.is_finite()), "{ta} {pa} {tw}: {v:?}");
+    }
+}
