@@ -141,7 +141,7 @@ fn overspeed_trip_through_the_fmu() {
     assert_eq!(i.exit_init(), OK);
     assert_eq!(i.set_real(&[vr("fuelIndex")], &[0.8]), OK);
     let trip = vr("overspeedTrip");
-    let (mut tripped_at, mut max) = (None, 0.0f64);
+    let (mut tripped_at, mut max, mut reset_at) = (None, 0.0f64, None);
     for k in 0..1200 {
         assert_eq!(i.step(k as f64 * 0.05, 0.05), OK);
         let n = i.real("shaftSpeed");
@@ -151,12 +151,15 @@ fn overspeed_trip_through_the_fmu() {
         if b[0] == 1 {
             assert_eq!(i.real("fuelIndexActual"), 0.0, "fuel cut reported");
             tripped_at.get_or_insert(n);
+        } else if tripped_at.is_some() {
+            reset_at.get_or_insert(n);
         }
     }
     let n = tripped_at.expect("overspeedTrip output became true");
     assert!(n >= OVERSPEED_TRIP && max < 1.12 * MCR_SPEED, "{n} {max}");
-    // The trip resets below 100 % and the engine fires again (fuel index still 0.8).
-    assert!(OVERSPEED_RESET < OVERSPEED_TRIP);
+    // The trip resets once the speed is back below 100 % of MCR.
+    let r = reset_at.expect("overspeedTrip reset");
+    assert!(r < OVERSPEED_RESET * 1.01, "reset at {r}");
 }
 
 #[test]
