@@ -666,6 +666,17 @@ fn bad_arrays(m: &mut Matrix) {
             }
             r
         });
+        // nvr shorter than the arrays: only the first nvr entries count.
+        m.case(st, &format!("{t} nvr 1 of 2"), OK, |i| unsafe {
+            let before = readable(st).then(|| i.real("loadTorque"));
+            let vrs = [fuel, vr("loadTorque")];
+            let r = (api().set_real)(i.c, vrs.as_ptr(), 1, [0.3, 5.0e5].as_ptr());
+            if readable(st) && (i.real("fuelIndex") != 0.3 || Some(i.real("loadTorque")) != before)
+            {
+                return FATAL;
+            }
+            r
+        });
         let t = "fmi2SetBoolean";
         m.case(st, &format!("{t} NULL vr, nvr 1"), ERROR, |i| unsafe {
             (api().set_boolean)(i.c, null(), 1, [1].as_ptr())
