@@ -155,7 +155,7 @@ fuzz_target!(|data: &[u8]| {
             }
         };
         assert!(s != Fmi2Status::Fatal, "fmi2Fatal: a panic was caught");
-        assert_finite_outputs(c);
+        unsafe { assert_finite_outputs(c) };
     }
     unsafe {
         for st in &mut states {

@@ -25,8 +25,8 @@ fn fixture() -> &'static Fixture {
         static COUNT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
         let cb = Box::into_raw(Box::new(callbacks(COUNT.as_ptr())));
         let c = instantiate(unsafe { &*cb }, false);
-        initialize(c);
         unsafe {
+            initialize(c);
             assert_eq!(fmi2DoStep(c, 0.0, 5.0, 1), Fmi2Status::Ok);
             let mut s = null_mut();
             assert_eq!(fmi2GetFMUstate(c, &mut s), Fmi2Status::Ok);

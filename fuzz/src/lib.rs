@@ -64,16 +64,20 @@ pub fn instantiate(cb: &Fmi2CallbackFunctions, logging_on: bool) -> Fmi2Componen
 }
 
 /// Set up at t = 0 and initialize.
-pub fn initialize(c: Fmi2Component) {
-    unsafe {
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
-        assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Ok);
-        assert_eq!(fmi2ExitInitializationMode(c), Fmi2Status::Ok);
-    }
+///
+/// # Safety
+/// `c` is an instance returned by [`instantiate`] and not freed.
+pub unsafe fn initialize(c: Fmi2Component) {
+    assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
+    assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Ok);
+    assert_eq!(fmi2ExitInitializationMode(c), Fmi2Status::Ok);
 }
 
 /// All Real outputs must be finite whenever fmi2GetReal answers fmi2Ok.
-pub fn assert_finite_outputs(c: Fmi2Component) {
+///
+/// # Safety
+/// `c` is an instance returned by [`instantiate`] and not freed.
+pub unsafe fn assert_finite_outputs(c: Fmi2Component) {
     use marine_diesel::fmi::variables::table;
     let vrs: Vec<u32> = table()
         .variables()
@@ -82,7 +86,7 @@ pub fn assert_finite_outputs(c: Fmi2Component) {
         .map(|v| v.vr)
         .collect();
     let mut out = vec![0.0; vrs.len()];
-    let s = unsafe { fmi2GetReal(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+    let s = fmi2GetReal(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr());
     if s == Fmi2Status::Ok {
         assert!(
             out.iter().all(|x| x.is_finite()),
