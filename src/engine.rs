@@ -444,7 +444,7 @@ impl Engine {
             m_c * if m_c > 0.0 { t_s } else { t_im },
             m_c,
             cyl.air_flow,
-            0.0,
+            SCAVENGE_RECEIVER_UA * (t_im - t_cw),
         );
 
         // Exhaust receiver (18): cylinders in, turbine out, wall loss Q_wem.

@@ -103,6 +103,13 @@ pub const V_SCAVENGE: f64 = 7.0;
 pub const V_EXHAUST: f64 = 5.5;
 /// Heat loss of the (lagged) exhaust receiver, W/K against ambient; ~10 K drop at MCR.
 pub const EXHAUST_RECEIVER_UA: f64 = 900.0;
+/// Scavenge receiver wall conductance to the cooling-water side (receiver shell and the air
+/// cooler's tube bank, which the receiver air touches even when no air flows), W/K. Without it
+/// a receiver blowing down through a stopped compressor cools by its own expansion far below
+/// ambient (to 264 K within 40 s of a stall); with it the air stays within ~16 K of the wall
+/// (time constant m cv / UA of 13 s for the 27 kg a stopped receiver holds at 3.9 bar). At MCR
+/// the loss lowers the scavenge temperature by < 1 K and the scavenge pressure by 0.2 %.
+pub const SCAVENGE_RECEIVER_UA: f64 = 1500.0;
 
 // ---------------------------------------------------------------- compressor map (8), (9)
 /// Map reference conditions (corrected flow and speed refer to these).

@@ -190,4 +190,3 @@ fn odd_boundaries_give_no_nan() {
     bank.advance(-1.0, &base);
     assert_eq!(bank, before);
 }
-

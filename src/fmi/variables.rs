@@ -742,6 +742,35 @@ mod tests {
         }
     }
 
+    /// Regression: the table once allowed 223..333 K ambient and 1.2 bar, which the engine
+    /// refused at fmi2ExitInitializationMode; every in-range parameter must be accepted.
+    #[test]
+    fn parameter_ranges_are_the_engines() {
+        for v in table().variables() {
+            if v.causality != Causality::Parameter {
+                continue;
+            }
+            if let Access::Real {
+                set: Some(set),
+                min: Some(lo),
+                max: Some(hi),
+                ..
+            } = v.access
+            {
+                for x in [lo, hi] {
+                    let mut e = Engine::new(EngineParams::default());
+                    set(&mut e, v.index, x);
+                    assert!(e.params.validate().is_ok(), "{} = {x}", v.name);
+                }
+                for x in [lo - 1e-6 * lo.abs().max(1.0), hi + 1e-6 * hi.abs()] {
+                    let mut e = Engine::new(EngineParams::default());
+                    set(&mut e, v.index, x);
+                    assert!(e.params.validate().is_err(), "{} = {x}", v.name);
+                }
+            }
+        }
+    }
+
     #[test]
     fn speed_setpoint_starts_at_105_rpm() {
         let v = table().by_name("speedSetpoint").unwrap();
