@@ -1,14 +1,19 @@
-//! The train-surrogate command: trains on the synthetic source and writes a readable file;
-//! the cylinder source, not yet wired, is a clear error.
+//! The train-surrogate command: trains on either source, writes a readable weights file and
+//! the plot CSV; bad flags are clear errors.
 
 use marine_diesel::surrogate::format::load;
 use std::process::Command;
 
 const BIN: &str = env!("CARGO_BIN_EXE_train-surrogate");
 
+fn tmp(name: &str) -> std::path::PathBuf {
+    std::env::temp_dir().join(format!("mdnn-cmd-{}-{name}", std::process::id()))
+}
+
 #[test]
 fn trains_and_writes_a_weights_file() {
-    let out = std::env::temp_dir().join(format!("mdnn-cmd-{}.mdnn", std::process::id()));
+    let out = tmp("syn.mdnn");
+    let csv = tmp("syn.csv");
     let r = Command::new(BIN)
         .args([
             "--source",
@@ -19,6 +24,8 @@ fn trains_and_writes_a_weights_file() {
         ])
         .args(["--epochs", "5", "--samples", "36", "--seed", "3", "--out"])
         .arg(&out)
+        .arg("--csv")
+        .arg(&csv)
         .output()
         .unwrap();
     let text = String::from_utf8_lossy(&r.stdout);
@@ -31,17 +38,49 @@ fn trains_and_writes_a_weights_file() {
     assert!(text.contains("held-out test loads") && text.contains("total time"));
     let net = load(&out).unwrap();
     assert!(net.n_hidden == 4 || net.n_hidden == 6);
+    let rows = std::fs::read_to_string(&csv).unwrap();
+    // header + 360 rows of the product case (no baseline asked for)
+    assert_eq!(rows.lines().count(), 361);
     let _ = std::fs::remove_file(&out);
+    let _ = std::fs::remove_file(&csv);
 }
 
 #[test]
-fn cylinder_source_and_bad_flags_are_errors() {
+fn cylinder_source_is_the_default_and_reports_its_runs() {
+    let out = tmp("cyl.mdnn");
+    let csv = tmp("cyl.csv");
     let r = Command::new(BIN)
-        .args(["--source", "cylinder"])
+        .args(["--hidden", "4", "--epochs", "3", "--samples", "36"])
+        .args(["--train-loads", "50,100", "--val-loads", "75", "--out"])
+        .arg(&out)
+        .arg("--csv")
+        .arg(&csv)
         .output()
         .unwrap();
-    assert_eq!(r.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&r.stderr).contains("not wired"));
-    let r = Command::new(BIN).args(["--bogus"]).output().unwrap();
-    assert_eq!(r.status.code(), Some(2));
+    let text = String::from_utf8_lossy(&r.stdout);
+    assert!(
+        r.status.success(),
+        "{text}{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    assert!(text.contains("crank-angle cylinder model"), "{text}");
+    assert!(text.contains("Cylinder model runs") && text.contains("runtime evaluator"));
+    assert!(text.contains("Paper baseline"));
+    assert!(load(&out).is_ok());
+    let rows = std::fs::read_to_string(&csv).unwrap();
+    assert!(rows.contains("\nbaseline,100.0,") && rows.contains("\nproduct,80.0,"));
+    let _ = std::fs::remove_file(&out);
+    let _ = std::fs::remove_file(&csv);
+}
+
+#[test]
+fn bad_flags_are_errors() {
+    for args in [
+        &["--bogus"][..],
+        &["--source", "nothing"],
+        &["--plot-load", "x"],
+    ] {
+        let r = Command::new(BIN).args(args).output().unwrap();
+        assert_eq!(r.status.code(), Some(2), "{args:?}");
+    }
 }

@@ -4,14 +4,24 @@
 //! train-surrogate [--source synthetic|cylinder] [--out PATH] [--seed N] [--epochs N]
 //!                 [--hidden 10,20,30,40] [--angle wrapped|sincos] [--target p|logp|logratio]
 //!                 [--train-loads 30,50,..] [--val-loads 45,75,..] [--samples N] [--skip-baseline]
+//!                 [--csv PATH] [--plot-load PERCENT]
+//!
+//! The default source is the crank-angle cylinder model on the mean value engine's steady
+//! boundary at each load; everything is recomputed from the models on every run. Besides the
+//! weights it writes a CSV (default out/surrogate_heldout.csv) for scripts/surrogate_plot.py:
+//! the product network against the source at a held-out load (default 80 %) and the baseline
+//! network against it at 100 %, both at 1 deg.
 
 use marine_diesel::surrogate::experiment::{
     paper_baseline, product, BaselineConfig, BaselineResult, ProductConfig, ProductResult,
 };
 use marine_diesel::surrogate::format;
 use marine_diesel::surrogate::metrics::{worst, TraceError};
-use marine_diesel::surrogate::{AngleFeature, PressureSource, SyntheticSource, Target};
-use std::path::PathBuf;
+use marine_diesel::surrogate::{
+    AngleFeature, CylinderSource, PressureSource, SyntheticSource, Target,
+};
+use marine_diesel::surrogate::{Network, SurrogatePressure};
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 struct Args {
@@ -26,6 +36,8 @@ struct Args {
     train_loads: Option<Vec<f64>>,
     val_loads: Option<Vec<f64>>,
     samples: Option<usize>,
+    csv: PathBuf,
+    plot_load: f64,
 }
 
 /// "30,50,70" (percent) to fractions.
@@ -38,7 +50,7 @@ fn loads(s: &str) -> Result<Vec<f64>, String> {
 
 fn parse() -> Result<Args, String> {
     let mut a = Args {
-        source: "synthetic".into(),
+        source: "cylinder".into(),
         out: PathBuf::from("target/surrogate/pressure.mdnn"),
         seed: 1,
         epochs: None,
@@ -49,6 +61,8 @@ fn parse() -> Result<Args, String> {
         train_loads: None,
         val_loads: None,
         samples: None,
+        csv: PathBuf::from("out/surrogate_heldout.csv"),
+        plot_load: 0.8,
     };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
@@ -68,6 +82,13 @@ fn parse() -> Result<Args, String> {
                 )
             }
             "--skip-baseline" => a.baseline = false,
+            "--csv" => a.csv = PathBuf::from(val()?),
+            "--plot-load" => {
+                a.plot_load = val()?
+                    .parse::<f64>()
+                    .map_err(|e| format!("--plot-load: {e}"))?
+                    / 100.0
+            }
             "--train-loads" => a.train_loads = Some(loads(&val()?)?),
             "--val-loads" => a.val_loads = Some(loads(&val()?)?),
             "--samples" => a.samples = Some(val()?.parse().map_err(|e| format!("--samples: {e}"))?),
@@ -95,7 +116,7 @@ fn parse() -> Result<Args, String> {
 
 const USAGE: &str = "usage: train-surrogate [--source synthetic|cylinder] [--out PATH] \
 [--seed N] [--epochs N] [--hidden 10,20,30,40] [--angle wrapped|sincos] [--target p|logp|logratio] [--train-loads 30,50,...] [--val-loads 45,75,...] \
-[--samples N] [--skip-baseline]";
+[--samples N] [--skip-baseline] [--csv PATH] [--plot-load PERCENT]";
 
 fn row(e: &TraceError) -> String {
     format!(
@@ -161,27 +182,148 @@ fn print_product(p: &ProductResult, names: &[&str]) {
     println!("product training time (all candidates): {:.2} s", p.seconds);
 }
 
+/// Per-cycle figures of the runtime evaluator against the cylinder model (1 deg runs) at the
+/// held-out loads.
+fn print_runtime(c: &CylinderSource, p: &ProductResult) -> Result<(), String> {
+    let sp = SurrogatePressure::new(p.network.clone())?;
+    println!("\nruntime evaluator (SurrogatePressure::cycle, imep) against the cylinder model, held-out loads:");
+    println!("  load   | p_max MPa model / net | angle deg model / net | p_comp MPa model / net (err %) | IMEP bar model / net (err %)");
+    let mut worst: f64 = 0.0;
+    for &load in &p.test.iter().map(|e| e.load).collect::<Vec<_>>() {
+        let r = c.run(load, 360)?;
+        let b = r.boundary;
+        let s = sp.cycle(b.fuel_per_cycle, b.p_scav, b.speed);
+        let imep = sp.imep(b.fuel_per_cycle, b.p_scav, b.speed);
+        let e_comp = 100.0 * (s.p_comp / r.cycle.p_comp - 1.0);
+        worst = worst.max(e_comp.abs());
+        println!(
+            "  {:>4.0} % | {:>7.3} / {:>7.3}       | {:>6.2} / {:>6.2}       | {:>7.3} / {:>7.3} ({:>+6.2})        | {:>6.2} / {:>6.2} ({:>+6.2})",
+            100.0 * load,
+            r.cycle.p_max / 1e6,
+            s.p_max / 1e6,
+            r.cycle.angle_p_max.to_degrees(),
+            s.angle_p_max.to_degrees(),
+            r.cycle.p_comp / 1e6,
+            s.p_comp / 1e6,
+            e_comp,
+            r.cycle.imep / 1e5,
+            imep / 1e5,
+            100.0 * (imep / r.cycle.imep - 1.0)
+        );
+    }
+    println!("worst p_comp error of the runtime evaluator: {worst:.2} %");
+    Ok(())
+}
+
+/// Writes case,load_pct,phi_deg,p_model_bar,p_net_bar at 1 deg: the product network at
+/// `plot_load` and the baseline network at its load.
+fn write_csv(
+    source: &dyn PressureSource,
+    p: &ProductResult,
+    baseline: Option<&(f64, Network)>,
+    plot_load: f64,
+    path: &Path,
+) -> Result<(), String> {
+    let mut text = String::from("case,load_pct,phi_deg,p_model_bar,p_net_bar\n");
+    let mut cases = vec![("product", plot_load, &p.network, true)];
+    if let Some((load, net)) = baseline {
+        cases.push(("baseline", *load, net, false));
+    }
+    for (case, load, net, with_op) in cases {
+        let mut rows = source.trace(load, 360)?;
+        let op = source.operating_point(load);
+        for r in rows.iter_mut() {
+            r.0 = (r.0 + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI)
+                - std::f64::consts::PI;
+        }
+        rows.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut raw = Vec::with_capacity(4);
+        for (phi, pm, _) in rows {
+            raw.clear();
+            raw.push(phi);
+            if with_op {
+                raw.extend_from_slice(&op);
+            }
+            text.push_str(&format!(
+                "{case},{:.1},{:.3},{:.6},{:.6}\n",
+                100.0 * load,
+                phi.to_degrees(),
+                pm / 1e5,
+                net.predict(&raw) / 1e5
+            ));
+        }
+    }
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    }
+    std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))?;
+    println!(
+        "wrote {} (product at {:.0} %, baseline at 100 %)",
+        path.display(),
+        100.0 * plot_load
+    );
+    Ok(())
+}
+
+fn print_runs(c: &CylinderSource) {
+    let mut runs = c.runs();
+    runs.sort_by(|a, b| a.load.total_cmp(&b.load).then(a.steps.cmp(&b.steps)));
+    println!("\n== Cylinder model runs (boundary from the engine's steady state) ==");
+    println!(
+        "  load | rpm   | fuel g | p_scav bar | T_scav K | p_exh bar | T_exh K | rack  | p_max MPa | p_comp MPa | IMEP bar | steps | cycles | s"
+    );
+    for r in &runs {
+        let b = &r.boundary;
+        println!(
+            " {:>4.1} | {:>5.1} | {:>6.2} | {:>10.3} | {:>8.1} | {:>9.3} | {:>7.1} | {:>5.3} | {:>9.3} | {:>10.3} | {:>8.2} | {:>5} | {:>6} | {:.2}",
+            100.0 * r.load,
+            b.speed * 30.0 / std::f64::consts::PI,
+            b.fuel_per_cycle * 1e3,
+            b.p_scav / 1e5,
+            b.t_scav,
+            b.p_exh / 1e5,
+            b.t_exh,
+            b.fuel_index,
+            r.cycle.p_max / 1e6,
+            r.cycle.p_comp / 1e6,
+            r.cycle.imep / 1e5,
+            r.steps,
+            r.cycles,
+            r.seconds
+        );
+    }
+    println!(
+        "cylinder runs: {} in {:.2} s of compute (summed over threads)",
+        runs.len(),
+        c.seconds()
+    );
+}
+
 fn run(a: Args) -> Result<(), String> {
     let synthetic = SyntheticSource::default();
+    let cylinder = CylinderSource::default();
     let source: &dyn PressureSource = match a.source.as_str() {
         "synthetic" => {
             println!("source: SyntheticSource (a stand-in pressure shape, NOT the cylinder model)");
             &synthetic
         }
         "cylinder" => {
-            return Err(
-                "--source cylinder: the crank-angle cylinder model is not wired to the \
-                        surrogate yet; use --source synthetic"
-                    .into(),
-            )
+            println!(
+                "source: crank-angle cylinder model at the mean value engine's steady state \
+on the propeller law"
+            );
+            &cylinder
         }
         s => return Err(format!("unknown source {s}\n{USAGE}")),
     };
     let t0 = std::time::Instant::now();
+    let mut baseline = None;
     if a.baseline {
         let mut bc = BaselineConfig::default();
         bc.train.seed = a.seed;
-        print_baseline(&paper_baseline(source, &bc)?);
+        let b = paper_baseline(source, &bc)?;
+        print_baseline(&b);
+        baseline = Some((bc.load, b.network));
     }
     let mut pc = ProductConfig::default();
     pc.train.seed = a.seed;
@@ -207,8 +349,15 @@ fn run(a: Args) -> Result<(), String> {
         pc.hidden_candidates = h;
     }
     let p = product(source, &pc)?;
+    if a.source == "cylinder" {
+        print_runs(&cylinder);
+    }
     print_product(&p, &source.operating_point_names());
+    if a.source == "cylinder" {
+        print_runtime(&cylinder, &p)?;
+    }
     format::save(&p.network, &a.out)?;
+    write_csv(source, &p, baseline.as_ref(), a.plot_load, &a.csv)?;
     println!(
         "wrote {} ({} hidden nodes, seed {}); total time {:.2} s",
         a.out.display(),

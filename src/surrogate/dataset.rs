@@ -17,6 +17,9 @@ pub trait PressureSource {
     fn operating_point_names(&self) -> Vec<&'static str>;
     /// Swept volume of one cylinder (m^3), for IMEP.
     fn swept_volume(&self) -> f64;
+    /// A hint that traces of `n_samples` at `loads` will be asked for: a costly source may
+    /// compute them ahead (in parallel). Errors are left to [`PressureSource::trace`].
+    fn prefetch(&self, _loads: &[f64], _n_samples: usize) {}
 }
 
 /// A [`PressureSource`] made of closures: the way to plug in a model without a new type, e.g.
@@ -139,6 +142,7 @@ pub fn collect(
     loads: &[f64],
     n_samples: usize,
 ) -> Result<Vec<Trace>, String> {
+    source.prefetch(loads, n_samples);
     loads
         .iter()
         .map(|&l| Trace::from_source(source, l, n_samples))

@@ -178,6 +178,11 @@ fn errors(net: &Network, traces: &[Trace], source: &dyn PressureSource) -> Vec<T
 /// and reports it on the held-out test loads.
 pub fn product(source: &dyn PressureSource, cfg: &ProductConfig) -> Result<ProductResult, String> {
     let t0 = Instant::now();
+    let all: Vec<f64> = [&cfg.train_loads, &cfg.validation_loads, &cfg.test_loads]
+        .iter()
+        .flat_map(|v| v.iter().copied())
+        .collect();
+    source.prefetch(&all, cfg.n_samples);
     let train_traces = collect(source, &cfg.train_loads, cfg.n_samples)?;
     let val_traces = collect(source, &cfg.validation_loads, cfg.n_samples)?;
     let test_traces = collect(source, &cfg.test_loads, cfg.n_samples)?;

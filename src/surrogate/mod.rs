@@ -21,16 +21,20 @@
 //! }
 //! ```
 
+pub mod cylinder_source;
 pub mod dataset;
 pub mod experiment;
 pub mod format;
 pub mod metrics;
 pub mod network;
 pub mod rng;
+pub mod runtime;
 pub mod synthetic;
 pub mod train;
 
+pub use cylinder_source::CylinderSource;
 pub use dataset::{FnSource, InputSet, PressureSource, Trace, TrainingSet};
 pub use network::{AngleFeature, Encoding, Network, Target};
+pub use runtime::{SurrogateCycle, SurrogatePressure};
 pub use synthetic::SyntheticSource;
 pub use train::{train, StopReason, TrainConfig, TrainReport};
