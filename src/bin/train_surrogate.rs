@@ -140,6 +140,11 @@ fn print_baseline(b: &BaselineResult) {
         "epochs {} ({:?}), MSE on scaled data {:.3e} (goal 5e-5, initial {:.3e}), {:.2} s",
         b.report.epochs, b.report.stop, b.report.mse, b.report.initial_mse, b.seconds
     );
+    println!(
+        "relative error (mean |e|/p): {:.3} % on the training samples, {:.3} % between them \
+(the paper: MSE 4.89e-5 in 252 epochs, relative error 0.73 %)",
+        b.on_training.mean_rel_pct, b.between_samples.mean_rel_pct
+    );
     println!("{HEAD}");
     println!("{}  (training samples)", row(&b.on_training));
     println!("{}  (angles between samples)", row(&b.between_samples));

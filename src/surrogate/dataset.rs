@@ -1,8 +1,9 @@
 //! Training data: cylinder pressure traces at several loads, and the sample matrix built from
 //! them.
 
-/// Where pressure traces come from: the crank-angle cylinder model run to a steady cycle, or
-/// the [`super::synthetic::SyntheticSource`] stand-in for tests.
+/// Where pressure traces come from: the crank-angle cylinder model run to a steady cycle
+/// ([`super::cylinder_source::CylinderSource`]), or the
+/// [`super::synthetic::SyntheticSource`] stand-in for tests.
 ///
 /// `load` is a fraction of MCR power (1.0 = 100 %) on the propeller law.
 pub trait PressureSource {

@@ -117,7 +117,8 @@ impl Default for ProductConfig {
         ProductConfig {
             // 13 loads: with only 30/50/70/90/100/110 % the larger networks over-fit between
             // the loads (train-surrogate --train-loads 30,50,70,90,100,110 shows it in the
-            // validation column); the test loads stay out of training and validation
+            // validation column, on the cylinder model as on the synthetic source); the test
+            // loads stay out of training and validation
             train_loads: vec![
                 0.3, 0.35, 0.45, 0.5, 0.55, 0.65, 0.7, 0.75, 0.85, 0.9, 1.0, 1.05, 1.1,
             ],

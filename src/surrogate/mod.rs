@@ -2,24 +2,19 @@
 //!
 //! A one-hidden-layer tanh network maps crank angle (and, for the product network, the
 //! operating point) to cylinder pressure, trained by Levenberg-Marquardt on traces from a
-//! [`dataset::PressureSource`]. [`network::Network::predict`] is allocation-free, for the step
-//! path; [`format`] reads and writes the weights file.
+//! [`dataset::PressureSource`]:
+//! - [`cylinder_source::CylinderSource`], the real data: the crank-angle cylinder model run to
+//!   a steady cycle on the boundary of the mean value engine's own steady state at each load
+//!   of the propeller law;
+//! - [`synthetic::SyntheticSource`], a closed-form stand-in for fast tests of the trainer.
 //!
-//! In the step path, with a network read once at start-up:
-//!
-//! ```
-//! use marine_diesel::surrogate::{format, Network};
-//! fn cylinder_pressure(net: &Network, phi: f64, fuel: f64, p_scav: f64, omega: f64) -> f64 {
-//!     // inputs in the order the training source gave them (SyntheticSource and the
-//!     // cylinder model: fuel per cycle kg, scavenge pressure Pa, speed rad/s)
-//!     net.predict(&[phi, fuel, p_scav, omega])
-//! }
-//! let bytes = std::fs::read("target/surrogate/pressure.mdnn").unwrap_or_default();
-//! if let Ok(net) = format::from_bytes(&bytes) {
-//!     let p = cylinder_pressure(&net, 0.1, 0.055, 3.6e5, 11.0);
-//!     assert!(p.is_finite());
-//! }
-//! ```
+//! `scripts/train-surrogate` (bin `train-surrogate`) trains the paper's baseline and the product
+//! network from whatever the cylinder model is at the time, prints their error tables and
+//! writes `target/surrogate/pressure.mdnn` ([`format`]) and the plot data for
+//! `scripts/surrogate_plot.py`. At run time [`runtime::SurrogatePressure`] wraps the loaded
+//! product network: allocation-free pressure, inputs clamped to the training box with an
+//! extrapolation figure, and per-cycle p_max, its angle, p_comp and IMEP. Its module doc shows
+//! the few lines the engine needs for a surrogate mode.
 
 pub mod cylinder_source;
 pub mod dataset;

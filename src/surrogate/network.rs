@@ -145,6 +145,14 @@ impl Encoding {
     }
 }
 
+/// tanh through one exp: 1 - 2 / (e^(2x) + 1). About twice as fast as `f64::tanh`, absolute
+/// error < 1e-15 (a few ulp of 1, which is all the weighted sum after it sees); saturates to
+/// +-1 without overflow trouble (e^(2x) = inf gives 1).
+#[inline]
+pub fn tanh(x: f64) -> f64 {
+    1.0 - 2.0 / ((2.0 * x).exp() + 1.0)
+}
+
 /// Angle wrapped to [-pi, pi); a non-finite angle reads as TDC.
 pub fn wrap_angle(phi: f64) -> f64 {
     if !phi.is_finite() {
@@ -303,7 +311,7 @@ impl Network {
             for (w, xf) in row.iter().zip(x) {
                 s += w * xf;
             }
-            y += self.w2[h] * s.tanh();
+            y += self.w2[h] * tanh(s);
         }
         y
     }
@@ -345,6 +353,17 @@ impl Network {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn fast_tanh_matches_std() {
+        for k in -4000..=4000 {
+            let x = k as f64 * 0.01;
+            assert!((tanh(x) - x.tanh()).abs() < 1e-15, "{x}");
+        }
+        assert_eq!(tanh(1e300), 1.0);
+        assert_eq!(tanh(-1e300), -1.0);
+        assert!(tanh(f64::NAN).is_nan());
+    }
 
     #[test]
     fn wrap_angle_centres_tdc() {

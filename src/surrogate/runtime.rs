@@ -24,6 +24,13 @@
 //!
 //! # Using it in the engine (surrogate mode)
 //!
+//! 1. The FMU packager copies `target/surrogate/pressure.mdnn` (written by
+//!    `scripts/train-surrogate`) to `resources/pressure.mdnn`; at instantiation the FMI layer
+//!    reads `instance.resources.join("pressure.mdnn")` and hands the bytes to the engine
+//!    (the FMI layer stays free of physics: bytes in, `Result` out).
+//! 2. The engine keeps an `Option<SurrogatePressure>` from [`SurrogatePressure::from_bytes`]
+//!    and in surrogate mode, instead of advancing the crank-angle bank:
+//!
 //! ```
 //! use marine_diesel::cylinder::bank::firing_phase;
 //! use marine_diesel::surrogate::runtime::SurrogatePressure;
@@ -41,6 +48,10 @@
 //! let out_of_box = sp.extrapolation(fuel, p_scav, omega) > 0.0; // raise a flag output
 //! assert!(p_cyl.iter().all(|p| p.is_finite()) && c.p_max.is_finite() && !out_of_box);
 //! ```
+//!
+//! The angle is per cylinder from its own firing TDC (`theta - firing_phase(i)`, theta the
+//! crank angle of cylinder 1). The network gives pressure only: flows, torque and exhaust
+//! temperature stay with the mean value model in surrogate mode.
 
 use super::format;
 use super::network::{AngleFeature, MinMax, Network};

@@ -152,7 +152,7 @@ fn jacobian(net: &Network, s: &Scaled, j: &mut DMatrix<f64>, e: &mut DVector<f64
         for k in 0..h {
             let row = &net.w1[k * nf..(k + 1) * nf];
             let z = row.iter().zip(x).fold(net.b1[k], |z, (w, xf)| z + w * xf);
-            let a = z.tanh();
+            let a = super::network::tanh(z);
             y += net.w2[k] * a;
             let d = net.w2[k] * (1.0 - a * a);
             for (f, xf) in x.iter().enumerate() {

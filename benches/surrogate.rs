@@ -1,0 +1,121 @@
+//! Cost per engine cycle of the pressure surrogate against the crank-angle cylinder model, at
+//! equal pressure resolution: six cylinders' pressure at every degree of one revolution (the
+//! two-stroke cycle), i.e. 6 x 360 network evaluations against a `CylinderBank` advanced one
+//! cycle in steps of its default `max_step` (1 deg) with the six pressures read after each.
+//! Both at the MCR boundary from the mean value engine's steady state.
+//!
+//! cargo bench --bench surrogate        (uses target/surrogate/pressure.mdnn when present,
+//!                                        else trains a 40-node network on the cylinder model)
+
+use marine_diesel::cylinder::bank::{firing_phase, N_CYL};
+use marine_diesel::cylinder::{Boundary, CylinderBank, CylinderParams};
+use marine_diesel::params::EngineParams;
+use marine_diesel::surrogate::cylinder_source::engine_boundary;
+use marine_diesel::surrogate::experiment::{product, ProductConfig};
+use marine_diesel::surrogate::{CylinderSource, SurrogatePressure, TrainConfig};
+use std::f64::consts::PI;
+use std::hint::black_box;
+use std::time::Instant;
+
+const WEIGHTS: &str = "target/surrogate/pressure.mdnn";
+
+fn network() -> Result<(SurrogatePressure, String), String> {
+    if let Ok(bytes) = std::fs::read(WEIGHTS) {
+        return Ok((SurrogatePressure::from_bytes(&bytes)?, WEIGHTS.to_string()));
+    }
+    // the evaluation cost depends on the shape only: a short training of the default size
+    let cfg = ProductConfig {
+        hidden_candidates: vec![40],
+        train: TrainConfig {
+            max_epochs: 20,
+            ..ProductConfig::default().train
+        },
+        ..ProductConfig::default()
+    };
+    let r = product(&CylinderSource::default(), &cfg)?;
+    Ok((
+        SurrogatePressure::new(r.network)?,
+        "a 40-node network trained for 20 epochs".to_string(),
+    ))
+}
+
+/// Seconds per call of `f`, the best of `batches` batches of `reps` calls.
+fn best_time(batches: usize, reps: usize, mut f: impl FnMut() -> f64) -> f64 {
+    let mut best = f64::INFINITY;
+    for _ in 0..batches {
+        let t = Instant::now();
+        let mut acc = 0.0;
+        for _ in 0..reps {
+            acc += f();
+        }
+        black_box(acc);
+        best = best.min(t.elapsed().as_secs_f64() / reps as f64);
+    }
+    best
+}
+
+fn surrogate_cycle(sp: &SurrogatePressure, b: &Boundary) -> f64 {
+    let mut sum = 0.0;
+    for k in 0..360 {
+        let theta = k as f64 * PI / 180.0;
+        for i in 0..N_CYL {
+            sum += sp.pressure(
+                black_box(theta - firing_phase(i)),
+                b.fuel_per_cycle,
+                b.p_scav,
+                b.speed,
+            );
+        }
+    }
+    sum
+}
+
+fn crank_angle_cycle(bank: &mut CylinderBank, b: &Boundary, step: f64, n: usize) -> f64 {
+    let mut sum = 0.0;
+    for _ in 0..n {
+        bank.advance(step, b);
+        for c in bank.cylinders() {
+            sum += c.pressure();
+        }
+    }
+    sum
+}
+
+fn main() -> Result<(), String> {
+    let b = engine_boundary(&EngineParams::default(), 1.0)?;
+    let (sp, which) = network()?;
+    let params = CylinderParams::default();
+    let step = params.max_step;
+    let n = (2.0 * PI / step).round() as usize;
+    let mut bank = CylinderBank::new(params);
+    bank.reset(&b, 0.0);
+    // to a steady cycle first (the test of convergence takes 4-6 cycles)
+    for _ in 0..10 {
+        crank_angle_cycle(&mut bank, &b, step, n);
+    }
+    let t_net = best_time(5, 20, || surrogate_cycle(&sp, &b));
+    let t_cyl = best_time(5, 20, || crank_angle_cycle(&mut bank, &b, step, n));
+    let t_fig = best_time(5, 200, || {
+        sp.cycle(b.fuel_per_cycle, b.p_scav, b.speed).p_max
+    });
+    println!(
+        "network: {which} ({} hidden nodes); MCR boundary from the engine's steady state",
+        sp.network().n_hidden
+    );
+    println!(
+        "per cycle, 6 cylinders x {n} pressures: surrogate 6 x 360 predicts, crank-angle bank at \
+         its default step of {:.2} deg",
+        step.to_degrees()
+    );
+    println!(
+        "surrogate vs crankAngle: {:.1} µs vs {:.1} µs per cycle, ratio {:.3} (surrogate / crank-angle)",
+        t_net * 1e6,
+        t_cyl * 1e6,
+        t_net / t_cyl
+    );
+    println!(
+        "SurrogatePressure::cycle (p_max, angle, p_comp): {:.1} µs per call",
+        t_fig * 1e6
+    );
+    Ok(())
+}
