@@ -4,6 +4,9 @@
 //! cycle in steps of its default `max_step` (1 deg) with the six pressures read after each.
 //! Both at the MCR boundary from the mean value engine's steady state.
 //!
+//! The single-angle `pressure` is the literal 6 x 360 predicts; `pressures` (six angles of
+//! one step in a call, the way the engine would use it) is printed beside it.
+//!
 //! cargo bench --bench surrogate        (uses target/surrogate/pressure.mdnn when present,
 //!                                        else trains a 40-node network on the cylinder model)
 
@@ -70,6 +73,18 @@ fn surrogate_cycle(sp: &SurrogatePressure, b: &Boundary) -> f64 {
     sum
 }
 
+/// The same pressures through the batched call, one per degree for the six cylinders.
+fn surrogate_cycle_batched(sp: &SurrogatePressure, b: &Boundary) -> f64 {
+    let mut sum = 0.0;
+    for k in 0..360 {
+        let theta = black_box(k as f64 * PI / 180.0);
+        let phis: [f64; N_CYL] = std::array::from_fn(|i| theta - firing_phase(i));
+        let p = sp.pressures(&phis, b.fuel_per_cycle, b.p_scav, b.speed);
+        sum += p.iter().sum::<f64>();
+    }
+    sum
+}
+
 fn crank_angle_cycle(bank: &mut CylinderBank, b: &Boundary, step: f64, n: usize) -> f64 {
     let mut sum = 0.0;
     for _ in 0..n {
@@ -94,6 +109,7 @@ fn main() -> Result<(), String> {
         crank_angle_cycle(&mut bank, &b, step, n);
     }
     let t_net = best_time(5, 20, || surrogate_cycle(&sp, &b));
+    let t_batch = best_time(5, 20, || surrogate_cycle_batched(&sp, &b));
     let t_cyl = best_time(5, 20, || crank_angle_cycle(&mut bank, &b, step, n));
     let t_fig = best_time(5, 200, || {
         sp.cycle(b.fuel_per_cycle, b.p_scav, b.speed).p_max
@@ -112,6 +128,11 @@ fn main() -> Result<(), String> {
         t_net * 1e6,
         t_cyl * 1e6,
         t_net / t_cyl
+    );
+    println!(
+        "batched (SurrogatePressure::pressures, 6 angles a call): {:.1} µs per cycle, ratio {:.3}",
+        t_batch * 1e6,
+        t_batch / t_cyl
     );
     println!(
         "SurrogatePressure::cycle (p_max, angle, p_comp): {:.1} µs per call",

@@ -69,6 +69,13 @@ fn small_network_on_cylinder_loads_predicts_an_unseen_load() {
         (c.angle_p_max - run.cycle.angle_p_max).abs() < 3f64.to_radians(),
         "{c:?}"
     );
+    // the batched evaluation gives the single-angle values
+    let phis: [f64; 6] = std::array::from_fn(|i| 0.05 + i as f64 * 1.047);
+    let batch = sp.pressures(&phis, b.fuel_per_cycle, b.p_scav, b.speed);
+    for (phi, pb) in phis.iter().zip(batch) {
+        let p = sp.pressure(*phi, b.fuel_per_cycle, b.p_scav, b.speed);
+        assert!((pb - p).abs() < 1e-9 * p, "{phi}: {pb} vs {p}");
+    }
     let imep = sp.imep(b.fuel_per_cycle, b.p_scav, b.speed);
     assert!(
         rel(imep, run.cycle.imep) < 0.02,

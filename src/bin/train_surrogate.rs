@@ -2,7 +2,7 @@
 //! network, prints their error tables and the training time, writes the product weights file.
 //!
 //! train-surrogate [--source synthetic|cylinder] [--out PATH] [--seed N] [--epochs N]
-//!                 [--hidden 10,20,30,40] [--angle wrapped|sincos] [--target p|logp|logratio]
+//!                 [--hidden 20,30,40,50] [--angle wrapped|sincos] [--target p|logp|logratio]
 //!                 [--train-loads 30,50,..] [--val-loads 45,75,..] [--samples N] [--skip-baseline]
 //!                 [--csv PATH] [--plot-load PERCENT]
 //!
@@ -115,7 +115,7 @@ fn parse() -> Result<Args, String> {
 }
 
 const USAGE: &str = "usage: train-surrogate [--source synthetic|cylinder] [--out PATH] \
-[--seed N] [--epochs N] [--hidden 10,20,30,40] [--angle wrapped|sincos] [--target p|logp|logratio] [--train-loads 30,50,...] [--val-loads 45,75,...] \
+[--seed N] [--epochs N] [--hidden 20,30,40,50] [--angle wrapped|sincos] [--target p|logp|logratio] [--train-loads 30,50,...] [--val-loads 45,75,...] \
 [--samples N] [--skip-baseline] [--csv PATH] [--plot-load PERCENT]";
 
 fn row(e: &TraceError) -> String {

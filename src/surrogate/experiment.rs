@@ -126,7 +126,10 @@ impl Default for ProductConfig {
             test_loads: vec![0.4, 0.6, 0.8, 0.95],
             // 2 deg of crank angle
             n_samples: 180,
-            hidden_candidates: vec![10, 20, 30, 40],
+            // on the cylinder model 10 nodes stay near 0.5 % of p_max and the validation error
+            // still falls at 50; each step of 10 costs about 1.5x the training time, and 50
+            // keeps the default run within about 1.5 min on 2 cores
+            hidden_candidates: vec![20, 30, 40, 50],
             // sin/cos is periodic (no seam at +-180 deg) and lets the pressure target fit the
             // TDC peak; ln p targets trade peak accuracy for the low-pressure part
             angle: AngleFeature::SinCos,

@@ -8,6 +8,11 @@
 //! or non-finite input gives a finite pressure; [`SurrogatePressure::extrapolation`] says how
 //! far outside the box the unclamped point was, for a flag. Nothing allocates after loading.
 //!
+//! The training loads lie on the propeller law, so fuel, scavenge pressure and speed move
+//! together in the data. Inside the box but off that curve (a quick acceleration: fuel up
+//! before the turbocharger has raised the scavenge pressure) the network answers in directions
+//! it was never shown; `extrapolation` measures the box only.
+//!
 //! Per-cycle figures ([`SurrogatePressure::cycle`], about 110 network evaluations):
 //! - p_max and its angle: a 4 deg scan of the cycle, a 1 deg scan around the best point and
 //!   a parabola through the three best;
@@ -54,7 +59,7 @@
 //! temperature stay with the mean value model in surrogate mode.
 
 use super::format;
-use super::network::{AngleFeature, MinMax, Network};
+use super::network::{tanh, AngleFeature, MinMax, Network, MAX_FEATURES};
 use crate::cylinder::kinematics::Geometry;
 use crate::cylinder::CylinderParams;
 use std::f64::consts::PI;
@@ -178,6 +183,56 @@ impl SurrogatePressure {
     fn pressure_in_box(&self, phi: f64, op: &[f64; N_OPERATING]) -> f64 {
         let phi = if phi.is_finite() { phi } else { 0.0 };
         self.net.predict(&[phi, op[0], op[1], op[2]])
+    }
+
+    /// Pressures, Pa, at `N` crank angles and one operating point: the same values as
+    /// [`SurrogatePressure::pressure`] (to rounding), cheaper per angle because the
+    /// operating-point part of each hidden node is computed once. For the six cylinders of a
+    /// step: `phis[i] = theta - firing_phase(i)`. No allocation.
+    pub fn pressures<const N: usize>(
+        &self,
+        phis: &[f64; N],
+        fuel_per_cycle: f64,
+        p_scav: f64,
+        omega: f64,
+    ) -> [f64; N] {
+        let op = self.clamp(fuel_per_cycle, p_scav, omega);
+        let net = &self.net;
+        let nf = net.n_features();
+        let na = nf - N_OPERATING;
+        let sc = &net.input_scaling;
+        // scaled angle features of each angle
+        let mut ang = [[0.0; 2]; N];
+        for (a, &phi) in ang.iter_mut().zip(phis) {
+            let phi = if phi.is_finite() { phi } else { 0.0 };
+            let mut x = [0.0; MAX_FEATURES];
+            net.encoding.encode(&[phi, op[0], op[1], op[2]], &mut x);
+            for k in 0..na {
+                a[k] = sc[k].scale(x[k]);
+            }
+        }
+        let xo: [f64; N_OPERATING] = std::array::from_fn(|k| sc[na + k].scale(op[k]));
+        let mut y = [net.b2; N];
+        for h in 0..net.n_hidden {
+            let w = &net.w1[h * nf..(h + 1) * nf];
+            let base = (0..N_OPERATING).fold(net.b1[h], |z, k| z + w[na + k] * xo[k]);
+            for (yn, a) in y.iter_mut().zip(&ang) {
+                let z = (0..na).fold(base, |z, k| z + w[k] * a[k]);
+                *yn += net.w2[h] * tanh(z);
+            }
+        }
+        std::array::from_fn(|n| {
+            let raw = [phis[n], op[0], op[1], op[2]];
+            let p = net
+                .encoding
+                .target
+                .to_pressure(net.output_scaling.unscale(y[n]), &raw);
+            if p.is_finite() {
+                p.max(0.0)
+            } else {
+                0.0
+            }
+        })
     }
 
     /// Per-cycle figures at the operating point (clamped to the box); about 110 evaluations.
@@ -316,6 +371,22 @@ mod tests {
             assert!(s.pressure(0.0, 0.04, x, 10.0).is_finite());
             let c = s.cycle(x, x, x);
             assert!(c.p_max.is_finite() && c.p_comp.is_finite() && s.imep(x, x, x).is_finite());
+        }
+    }
+
+    #[test]
+    fn batch_pressures_match_single_ones() {
+        let mut s = toy();
+        // a less trivial net: every weight non-zero
+        s.net.w1 = vec![0.3, 1.0, 0.3, -0.4, 0.2];
+        s.net.b1 = vec![0.1];
+        let phis = [-3.0, -1.0, 0.0, 0.2, 1.5, 7.0, f64::NAN];
+        for op in [(0.04, 3e5, 10.0), (0.09, 1e5, f64::NAN)] {
+            let b = s.pressures(&phis, op.0, op.1, op.2);
+            for (phi, pb) in phis.iter().zip(b) {
+                let p = s.pressure(*phi, op.0, op.1, op.2);
+                assert!((pb - p).abs() <= 1e-9 * p.abs(), "{phi}: {pb} vs {p}");
+            }
         }
     }
 
