@@ -29,12 +29,13 @@
 //!
 //! # Using it in the engine (surrogate mode)
 //!
-//! 1. The FMU packager copies `target/surrogate/pressure.mdnn` (written by
-//!    `scripts/train-surrogate`) to `resources/pressure.mdnn`; at instantiation the FMI layer
-//!    reads `instance.resources.join("pressure.mdnn")` and hands the bytes to the engine
-//!    (the FMI layer stays free of physics: bytes in, `Result` out).
-//! 2. The engine keeps an `Option<SurrogatePressure>` from [`SurrogatePressure::from_bytes`]
-//!    and in surrogate mode, instead of advancing the crank-angle bank:
+//! Not wired yet; the steps, about ten lines in all:
+//! 1. the FMU packager (build/) copies `target/surrogate/pressure.mdnn` (written by
+//!    `scripts/train-surrogate`) to the archive's `resources/pressure.mdnn`; at instantiation
+//!    the FMI layer reads `instance.resources.join("pressure.mdnn")` and hands the bytes to
+//!    the engine (the FMI layer stays free of physics: bytes in, `Result` out);
+//! 2. the engine keeps an `Option<SurrogatePressure>` from [`SurrogatePressure::from_bytes`]
+//!    and in surrogate mode, instead of advancing the crank-angle bank, does:
 //!
 //! ```
 //! use marine_diesel::cylinder::bank::firing_phase;
@@ -43,12 +44,12 @@
 //! // (an FMU reads the same bytes from <resources>/pressure.mdnn)
 //! let bytes = std::fs::read("target/surrogate/pressure.mdnn").unwrap_or_default();
 //! let Ok(sp) = SurrogatePressure::from_bytes(&bytes) else { return };
-//! // each step, from the mean value state (here MCR-like values):
-//! let (theta, fuel, p_scav, omega) = (0.3, 0.0558, 3.5e5, 11.0);
-//! let mut p_cyl = [0.0; 6];
-//! for (i, p) in p_cyl.iter_mut().enumerate() {
-//!     *p = sp.pressure(theta - firing_phase(i), fuel, p_scav, omega);
-//! }
+//! // each step, from the mean value state (here the centre of the training box):
+//! let (lo, hi) = sp.training_box();
+//! let [fuel, p_scav, omega] = [0, 1, 2].map(|k| 0.5 * (lo[k] + hi[k]));
+//! let theta = 0.3; // crank angle of cylinder 1 from its firing TDC, rad
+//! let phis: [f64; 6] = std::array::from_fn(|i| theta - firing_phase(i));
+//! let p_cyl = sp.pressures(&phis, fuel, p_scav, omega); // or sp.pressure(phi, ...) one by one
 //! let c = sp.cycle(fuel, p_scav, omega); // p_max, angle_p_max, p_comp; once per cycle is plenty
 //! let out_of_box = sp.extrapolation(fuel, p_scav, omega) > 0.0; // raise a flag output
 //! assert!(p_cyl.iter().all(|p| p.is_finite()) && c.p_max.is_finite() && !out_of_box);
