@@ -1,7 +1,7 @@
 //! Trains the cylinder-pressure surrogate: the paper's baseline network and the product
 //! network, prints their error tables and the training time, writes the product weights file.
 //!
-//! train-surrogate [--source synthetic|cylinder] [--out PATH] [--seed N] [--epochs N]
+//! train-surrogate [--source cylinder|synthetic] [--out PATH] [--seed N] [--epochs N]
 //!                 [--hidden 20,30,40,50] [--angle wrapped|sincos] [--target p|logp|logratio]
 //!                 [--train-loads 30,50,..] [--val-loads 45,75,..] [--samples N] [--skip-baseline]
 //!                 [--csv PATH] [--plot-load PERCENT]
@@ -114,7 +114,7 @@ fn parse() -> Result<Args, String> {
     Ok(a)
 }
 
-const USAGE: &str = "usage: train-surrogate [--source synthetic|cylinder] [--out PATH] \
+const USAGE: &str = "usage: train-surrogate [--source cylinder|synthetic] [--out PATH] \
 [--seed N] [--epochs N] [--hidden 20,30,40,50] [--angle wrapped|sincos] [--target p|logp|logratio] [--train-loads 30,50,...] [--val-loads 45,75,...] \
 [--samples N] [--skip-baseline] [--csv PATH] [--plot-load PERCENT]";
 
