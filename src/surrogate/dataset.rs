@@ -1,8 +1,9 @@
 //! Training data: cylinder pressure traces at several loads, and the sample matrix built from
 //! them.
 
-/// Where pressure traces come from: the crank-angle cylinder model run to a steady cycle, or
-/// the [`super::synthetic::SyntheticSource`] stand-in for tests.
+/// Where pressure traces come from: the crank-angle cylinder model run to a steady cycle
+/// ([`super::cylinder_source::CylinderSource`]), or the
+/// [`super::synthetic::SyntheticSource`] stand-in for tests.
 ///
 /// `load` is a fraction of MCR power (1.0 = 100 %) on the propeller law.
 pub trait PressureSource {
@@ -17,6 +18,9 @@ pub trait PressureSource {
     fn operating_point_names(&self) -> Vec<&'static str>;
     /// Swept volume of one cylinder (m^3), for IMEP.
     fn swept_volume(&self) -> f64;
+    /// A hint that traces of `n_samples` at `loads` will be asked for: a costly source may
+    /// compute them ahead (in parallel). Errors are left to [`PressureSource::trace`].
+    fn prefetch(&self, _loads: &[f64], _n_samples: usize) {}
 }
 
 /// A [`PressureSource`] made of closures: the way to plug in a model without a new type, e.g.
@@ -139,6 +143,7 @@ pub fn collect(
     loads: &[f64],
     n_samples: usize,
 ) -> Result<Vec<Trace>, String> {
+    source.prefetch(loads, n_samples);
     loads
         .iter()
         .map(|&l| Trace::from_source(source, l, n_samples))

@@ -117,7 +117,8 @@ impl Default for ProductConfig {
         ProductConfig {
             // 13 loads: with only 30/50/70/90/100/110 % the larger networks over-fit between
             // the loads (train-surrogate --train-loads 30,50,70,90,100,110 shows it in the
-            // validation column); the test loads stay out of training and validation
+            // validation column, on the cylinder model as on the synthetic source); the test
+            // loads stay out of training and validation
             train_loads: vec![
                 0.3, 0.35, 0.45, 0.5, 0.55, 0.65, 0.7, 0.75, 0.85, 0.9, 1.0, 1.05, 1.1,
             ],
@@ -125,7 +126,10 @@ impl Default for ProductConfig {
             test_loads: vec![0.4, 0.6, 0.8, 0.95],
             // 2 deg of crank angle
             n_samples: 180,
-            hidden_candidates: vec![10, 20, 30, 40],
+            // on the cylinder model 10 nodes stay near 0.5 % of p_max and the validation error
+            // still falls at 50; each step of 10 costs about 1.5x the training time, and 50
+            // keeps the default run within about 1.5 min on 2 cores
+            hidden_candidates: vec![20, 30, 40, 50],
             // sin/cos is periodic (no seam at +-180 deg) and lets the pressure target fit the
             // TDC peak; ln p targets trade peak accuracy for the low-pressure part
             angle: AngleFeature::SinCos,
@@ -178,6 +182,11 @@ fn errors(net: &Network, traces: &[Trace], source: &dyn PressureSource) -> Vec<T
 /// and reports it on the held-out test loads.
 pub fn product(source: &dyn PressureSource, cfg: &ProductConfig) -> Result<ProductResult, String> {
     let t0 = Instant::now();
+    let all: Vec<f64> = [&cfg.train_loads, &cfg.validation_loads, &cfg.test_loads]
+        .iter()
+        .flat_map(|v| v.iter().copied())
+        .collect();
+    source.prefetch(&all, cfg.n_samples);
     let train_traces = collect(source, &cfg.train_loads, cfg.n_samples)?;
     let val_traces = collect(source, &cfg.validation_loads, cfg.n_samples)?;
     let test_traces = collect(source, &cfg.test_loads, cfg.n_samples)?;
