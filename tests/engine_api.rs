@@ -187,6 +187,15 @@ fn stopped_engine_stays_put_and_zero_speed_is_defined() {
     // No ignition without turning: a start needs starting air (external drive).
     assert_eq!(o.shaft_speed, 0.0);
     assert_eq!(o.brake_power, 0.0);
+    // At rest: ambient pressure in both receivers, turbocharger and blowers stopped.
+    assert!(
+        (o.scavenge_pressure - 1.0e5).abs() < 100.0,
+        "{}",
+        o.scavenge_pressure
+    );
+    assert!(o.exhaust_receiver_pressure < 1.0e5 + 100.0);
+    assert_eq!(o.turbocharger_speed, 0.0);
+    assert!(!o.blower_on);
     // Driven up past the ignition speed (negative load torque as starting air), it fires and the
     // governor takes it to the setpoint.
     e.inputs.load_torque = -0.3 * MCR_TORQUE;
@@ -300,4 +309,22 @@ fn dead_slow_and_idle_are_stable() {
         );
         assert!((e.outputs().shaft_speed / RPM - n).abs() < 0.1);
     }
+}
+
+/// Even parameters outside the validated ranges (the FMU rejects them) give finite outputs.
+#[test]
+fn absurd_parameters_stay_finite() {
+    let params = EngineParams {
+        ambient_pressure: 0.0,
+        ambient_temperature: 1.0e6,
+        cooling_water_temperature: -5.0,
+        governor_gain: 0.0,
+        governor_integral_time: 0.0,
+        initial_speed: 1.0e3,
+        ..EngineParams::default()
+    };
+    assert!(params.validate().is_err());
+    let mut e = Engine::new(params);
+    e.step(10.0);
+    assert!(all_finite(e.outputs()), "{:?}", e.outputs());
 }
