@@ -249,6 +249,8 @@ pub struct Engine {
     blower_on: bool,
     overspeed_trip: bool,
     outputs: Outputs,
+    /// The crank-angle cylinders and their coupling (engine_cylinders.rs).
+    pub(crate) cyl: crate::engine_cylinders::EngineCylinders,
 }
 
 impl Engine {
@@ -259,6 +261,7 @@ impl Engine {
         let mut e = Engine::new_unsettled(params);
         let speed = e.params.initial_speed;
         e.settle_at(speed);
+        e.warm_cylinders();
         e
     }
 
@@ -269,11 +272,13 @@ impl Engine {
         let inputs = self.inputs;
         let time = self.time;
         let mut e = Engine::new_unsettled(self.params.clone());
+        e.cyl = crate::engine_cylinders::EngineCylinders::new(self.cylinder_params().clone());
         e.inputs = inputs;
         let speed = e.params.initial_speed;
         e.settle_at(speed);
         e.inputs = inputs;
         e.time = time;
+        e.warm_cylinders();
         e.refresh_outputs();
         *self = e;
     }
@@ -287,6 +292,7 @@ impl Engine {
             blower_on: false,
             overspeed_trip: false,
             outputs: Outputs::default(),
+            cyl: Default::default(),
         }
     }
 
@@ -300,10 +306,10 @@ impl Engine {
         let n = whole as u64;
         let rest = dt - whole * SUB_STEP;
         for _ in 0..n {
-            self.sub_step(SUB_STEP, RackMode::Normal);
+            self.coupled_sub_step(SUB_STEP);
         }
         if rest > 1e-12 {
-            self.sub_step(rest, RackMode::Normal);
+            self.coupled_sub_step(rest);
         }
         self.time += dt;
         self.refresh_outputs();
@@ -394,8 +400,15 @@ impl Engine {
         };
 
         // Cylinders (1)-(6).
-        let cyl = mean_cylinder::cylinders(omega, rack, p_im, t_im);
-        let m_out = cyl.air_flow + cyl.fuel_flow;
+        let mut cyl = mean_cylinder::cylinders(omega, rack, p_im, t_im);
+        // Closed cylinder coupling: the crank-angle bank's mean flows and torque replace
+        // (1), (5), (6) (engine_cylinders.rs); the exhaust inflow is (mass, sum m T).
+        let cp_em = gas::exhaust(t_em, cyl.exhaust_phi).cp;
+        let exh_in = match mode {
+            RackMode::Normal => self.cyl.closed_flows(&mut cyl, cp_em),
+            RackMode::HoldSpeed(_) => None,
+        };
+        let m_out = exh_in.map_or(cyl.air_flow + cyl.fuel_flow, |e| e.0);
 
         // Compressor (8), (9), intercooler (15)-(17) and blowers in series:
         // p_s = p_im + dp_cooler - dp_blower. The cooler drop and the blower rise are taken at
@@ -453,7 +466,7 @@ impl Engine {
             exh.r,
             exh.k,
             exh.cp,
-            m_out * cyl.exhaust_temperature,
+            exh_in.map_or(m_out * cyl.exhaust_temperature, |e| e.1),
             m_out,
             turb.mass_flow,
             q_wem,
@@ -467,14 +480,16 @@ impl Engine {
             } else {
                 0.0
             };
+        // In closed coupling the shaft is advanced with the bank, in crank angle.
+        let shaft_held = exh_in.is_some();
         let d_omega = match mode {
-            RackMode::Normal => shaft::acceleration(x.omega, cyl.torque, t_f, load),
-            RackMode::HoldSpeed(_) => 0.0,
+            RackMode::Normal if !shaft_held => shaft::acceleration(x.omega, cyl.torque, t_f, load),
+            _ => 0.0,
         };
 
         let d = State {
             omega: d_omega,
-            theta: omega,
+            theta: if shaft_held { 0.0 } else { omega },
             omega_tc: d_omega_tc,
             p_im: d_p_im,
             t_im: d_t_im,
@@ -583,6 +598,7 @@ impl Snapshot for Engine {
         self.blower_on.visit(s);
         self.overspeed_trip.visit(s);
         self.outputs.visit(s);
+        self.cyl.visit(s);
     }
 }
 

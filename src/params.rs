@@ -222,6 +222,11 @@ pub struct EngineParams {
     pub governor_gain: f64,
     /// Governor integral time T_i of (29), s.
     pub governor_integral_time: f64,
+    /// Cylinder model inside the engine (engine_cylinders.rs): crank angle (default),
+    /// surrogate (not available yet: rejected by `validate`) or mean value only.
+    pub cylinder_model: crate::engine_cylinders::CylinderModel,
+    /// Coupling of the crank-angle cylinders: open (default) or closed.
+    pub cylinder_coupling: crate::engine_cylinders::CylinderCoupling,
 }
 
 impl Default for EngineParams {
@@ -235,6 +240,8 @@ impl Default for EngineParams {
             cooling_water_temperature: 298.15,
             governor_gain: 15.0,
             governor_integral_time: 3.0,
+            cylinder_model: Default::default(),
+            cylinder_coupling: Default::default(),
         }
     }
 }
@@ -280,6 +287,13 @@ impl EngineParams {
                 "s",
             ),
         ];
+        if self.cylinder_model == crate::engine_cylinders::CylinderModel::Surrogate {
+            return Err(
+                "cylinder_model = surrogate (cylinderModel = 1) is not available yet: \
+                        use crankAngle (0) or meanValue (2)"
+                    .to_string(),
+            );
+        }
         for (name, v, lo, hi, unit) in ranges {
             if !v.is_finite() {
                 return Err(format!("{name} = {v} is not finite"));
@@ -302,6 +316,8 @@ impl Snapshot for EngineParams {
         self.cooling_water_temperature.visit(s);
         self.governor_gain.visit(s);
         self.governor_integral_time.visit(s);
+        self.cylinder_model.visit(s);
+        self.cylinder_coupling.visit(s);
     }
 }
 

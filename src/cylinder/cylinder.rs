@@ -189,6 +189,8 @@ struct Ctx {
     h_exh: f64,
     x_exh: f64,
     woschni_factor: f64,
+    /// Valve events' crank-angle shift from the hydraulic lag at this speed, rad.
+    valve_shift: f64,
 }
 
 /// One cylinder of the engine.
@@ -354,6 +356,8 @@ impl Cylinder {
             h_exh: pe.h(t_exh),
             x_exh: self.x_exh,
             woschni_factor: self.woschni_factor,
+            valve_shift: (self.params.valve_lag * (omega_true - self.params.valve_timing_speed))
+                .clamp(-0.5, 0.5),
         }
     }
 
@@ -401,7 +405,7 @@ impl Cylinder {
             }
         }
         // exhaust valve: positive into the cylinder (backflow)
-        let cda_v = valve_cda(p, phi);
+        let cda_v = valve_cda(p, phi - c.valve_shift);
         let (mut dm_v, mut h_v, mut x_v, mut t_out) = (0.0, 0.0, 0.0, temp);
         if cda_v > 0.0 {
             dm_v = -orifice(cda_v, pres, temp, c.p_exh, c.t_exh, pr.kappa, c.k_exh) * inv_omega;
@@ -609,17 +613,17 @@ impl Cylinder {
             self.inject(b, c, p_soi, t_soi);
         }
         self.last_step = h;
-        self.record_events(phi0, p0);
+        self.record_events(phi0, p0, c.valve_shift);
     }
 
     /// Latch the events crossed in the step (phi0, self.phi].
-    fn record_events(&mut self, phi0: f64, p0: f64) {
+    fn record_events(&mut self, phi0: f64, p0: f64, valve_shift: f64) {
         let phi1 = self.phi;
         let p1 = self.pressure();
         let lerp = |e: f64| p0 + (p1 - p0) * (e - phi0) / (phi1 - phi0);
         let within = |e: f64| e > phi0 && e <= phi1;
         let r = &mut self.rec;
-        if !r.evc_done && phi1 >= self.params.evc {
+        if !r.evc_done && phi1 >= self.params.evc + valve_shift {
             r.evc_done = true;
             r.trapped_mass = self.y[M];
             r.trapped_pressure = p1;
@@ -629,7 +633,7 @@ impl Cylinder {
             r.v_ref = self.geom.at(phi1).volume;
             r.t_ref = self.y[T];
         }
-        if !r.evo_done && phi1 >= TWO_PI + self.params.evo {
+        if !r.evo_done && phi1 >= TWO_PI + self.params.evo + valve_shift {
             r.evo_done = true;
             r.x_evo = (self.y[MB] / self.y[M]).clamp(0.0, 1.0);
         }

@@ -15,7 +15,9 @@ pub struct CylinderParams {
     /// 0.45-0.48; 2.460 m gives lambda = 0.466 for the 6S60MC (estimate, not a drawing value).
     pub conrod: f64,
     /// Geometric compression ratio (V_bdc / V_tdc). MC engines lie at about 17-20; the value is
-    /// set inside that range by the p_comp targets of Table 2 (calibration, see README).
+    /// set inside that range by the p_comp targets of Table 2 with the scavenge and exhaust
+    /// receiver states of the settled mean value engine as boundary (calibration,
+    /// tests/engine_cylinders.rs).
     pub compression_ratio: f64,
     /// Reciprocating mass m_j, kg: piston with rod (about 2.4 t), crosshead with guide shoes
     /// (about 2.0 t) and one third of the connecting rod (about 1.5 t): an estimate scaled from
@@ -32,17 +34,31 @@ pub struct CylinderParams {
     pub port_cd: f64,
 
     // --- exhaust valve (one central valve, hydraulically driven from the camshaft) ---
-    /// Exhaust valve opening, start of lift, rad ATDC (MC: ~105-115 deg ATDC).
+    /// Exhaust valve opening at `valve_timing_speed`, start of lift, rad ATDC. MC engines open
+    /// at about 105-125 deg ATDC; 120.7 deg is set, together with the Wiebe law, the wall heat
+    /// and the VIT points, so that the bank's indicated power matches the mean value engine's
+    /// (whose fuel consumption is the S60MC's) at 50/75/100 % load: a later opening keeps
+    /// more expansion work (calibration, tests/engine_cylinders.rs).
     pub evo: f64,
-    /// Exhaust valve closing, end of lift, rad ATDC (MC: ~250-270 deg ATDC).
+    /// Exhaust valve closing at `valve_timing_speed`, end of lift, rad ATDC (MC: ~250-270 deg
+    /// ATDC).
     pub evc: f64,
     /// Crank angle from start of lift to full lift, rad.
     pub valve_open_ramp: f64,
     /// Crank angle from the start of closing to seating, rad.
     pub valve_close_ramp: f64,
-    /// Valve seat diameter, m: 0.45 of the bore, inside the ~0.45-0.5 D of uniflow MC engines;
-    /// the value within that band is set so that the scavenge air through a cylinder at MCR
-    /// is about 26-27 kg/s for the engine (specific air consumption ~7.9 kg/kWh, MC-typical).
+    /// Hydraulic lag of the valve drive, s: the MC's valve follows its cam through an oil
+    /// column and closes on an air spring, so the valve events lag the cam by a roughly fixed
+    /// time; in crank angle they come `valve_lag (omega - valve_timing_speed)` later than
+    /// `evo`/`evc` (which hold at `valve_timing_speed`): at part load the valve closes earlier
+    /// in crank angle (1.3 deg at 83 rpm with 16 ms). 16 ms is a calibration on the part-load
+    /// p_comp of Table 2 (the order of a hydraulic push-rod's delay; not a measured figure).
+    pub valve_lag: f64,
+    /// Speed at which `evo` and `evc` hold, rad/s (MCR, 105 rpm).
+    pub valve_timing_speed: f64,
+    /// Valve seat diameter, m: 0.5 of the bore, the upper end of the ~0.45-0.5 D of uniflow MC
+    /// engines; set with the later valve opening so that the scavenge air through the engine at
+    /// MCR is within a few per cent of the mean value engine's (~29 kg/s, ~8.6 kg/kWh).
     pub valve_diameter: f64,
     /// Maximum lift, m (L/d about 0.3).
     pub valve_max_lift: f64,
@@ -64,7 +80,8 @@ pub struct CylinderParams {
     pub wiebe_tau: f64,
     /// Premixed shape factor m1.
     pub wiebe_m1: f64,
-    /// Diffusion burn duration phi_zd at MCR fuel, rad.
+    /// Diffusion burn duration phi_zd at MCR fuel, rad (34.5 deg: calibration with the VIT
+    /// points on p_max and the indicated power).
     pub wiebe_phi_zd: f64,
     /// Diffusion shape factor m2.
     pub wiebe_m2: f64,
@@ -78,16 +95,23 @@ pub struct CylinderParams {
     /// Cetane number for the Hardenberg-Hase ignition delay (HFO: about 35-40).
     pub cetane_number: f64,
     /// VIT: start of injection (rad, negative = before TDC) at the fuel index points
-    /// `vit_index`; linear in between, held outside (calibrated on the p_max of Table 2).
+    /// `vit_index`; linear in between, held outside (calibrated on the p_max of Table 2 with
+    /// the settled mean value engine's boundary).
     pub vit_soi: [f64; 3],
     /// Fuel index points of the VIT curve (1.0 = MCR).
     pub vit_index: [f64; 3],
 
     // --- wall heat transfer (Woschni 1967) ---
-    /// Multiplier on the Woschni coefficient (1.0 = the published correlation).
+    /// Multiplier on the Woschni coefficient (1.0 = the published correlation, fitted on
+    /// small high-speed engines). 0.5: calibration, the lower end of the 0.5-1 scalings used
+    /// for large low-speed two-strokes in zero-dimensional models; with 1.0 the indicated
+    /// efficiency stays at ~0.49, below what the S60MC's fuel consumption implies (~0.52).
+    /// With it the walls take 3-4 % of the heat released.
     pub woschni_scale: f64,
-    /// Mean wall temperature of cover, piston crown and liner, K (assumed: cover and crown run
-    /// at ~550-600 K, the liner top at ~450-500 K).
+    /// Mean wall temperature of cover, piston crown and liner, K: cover and crown run at
+    /// ~550-700 K, the liner top at ~450-500 K; 622 K (area-weighted towards the hot crown and
+    /// cover near TDC, where most heat flows) is set by the calibration with the other
+    /// heat-transfer and timing constants.
     pub wall_temperature: f64,
     /// Polytropic exponent of the motored pressure used by Woschni's combustion term.
     pub motored_exponent: f64,
@@ -105,16 +129,18 @@ impl Default for CylinderParams {
             bore: 0.600,
             stroke: 2.292,
             conrod: 2.460,
-            compression_ratio: 18.0,
+            compression_ratio: 18.51,
             reciprocating_mass: 6000.0,
             port_height: 0.088 * 2.292,
             port_width_share: 0.65,
             port_cd: 0.70,
-            evo: 110.0 * DEG,
+            evo: 120.7 * DEG,
             evc: 265.0 * DEG,
             valve_open_ramp: 30.0 * DEG,
             valve_close_ramp: 45.0 * DEG,
-            valve_diameter: 0.27,
+            valve_lag: 0.016,
+            valve_timing_speed: 105.0 * std::f64::consts::PI / 30.0,
+            valve_diameter: 0.30,
             valve_max_lift: 0.090,
             valve_cd: 0.65,
             scavenge_displacement: 3.0,
@@ -123,16 +149,16 @@ impl Default for CylinderParams {
             stoich_air_fuel: 14.3,
             wiebe_tau: 6.0 * DEG,
             wiebe_m1: 2.0,
-            wiebe_phi_zd: 35.0 * DEG,
+            wiebe_phi_zd: 34.5 * DEG,
             wiebe_m2: 0.6,
             wiebe_qd: 0.85,
             fuel_ref: 12240e3 * 171.0 / 3.6e9 / (6.0 * 105.0 / 60.0),
             phi_zd_fuel_exponent: 0.5,
             cetane_number: 38.0,
-            vit_soi: [-0.92 * DEG, -1.52 * DEG, -0.56 * DEG],
+            vit_soi: [-0.79 * DEG, -1.47 * DEG, -0.06 * DEG],
             vit_index: [0.63, 0.81, 1.0],
-            woschni_scale: 1.0,
-            wall_temperature: 550.0,
+            woschni_scale: 0.5,
+            wall_temperature: 622.0,
             motored_exponent: 1.36,
             max_step: 1.0 * DEG,
         }
@@ -160,6 +186,8 @@ impl Snapshot for CylinderParams {
         self.evc.visit(s);
         self.valve_open_ramp.visit(s);
         self.valve_close_ramp.visit(s);
+        self.valve_lag.visit(s);
+        self.valve_timing_speed.visit(s);
         self.valve_diameter.visit(s);
         self.valve_max_lift.visit(s);
         self.valve_cd.visit(s);

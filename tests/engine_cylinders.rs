@@ -1,0 +1,258 @@
+//! The crank-angle cylinders inside the engine (issue 4): Table 2 through the engine's own
+//! settled states, the bank's indicated power against the mean value engine's, the crank-angle
+//! step study, open against closed coupling, and the paper's manoeuvre in closed coupling.
+//! Every model figure is computed here; only the paper's measurements are typed in.
+
+use marine_diesel::cylinder::CylinderParams;
+use marine_diesel::engine_cylinders::{CylinderCoupling, CylinderModel, CylinderQuantity as Q};
+use marine_diesel::{Engine, EngineParams};
+use std::f64::consts::PI;
+
+const RPM: f64 = PI / 30.0;
+/// Paper, Table 2, measured: (speed rpm, p_max, p_comp), Pa.
+const MEASURED: [(f64, f64, f64); 3] = [
+    (83.3, 9.5e6, 7.4e6),
+    (95.5, 12.5e6, 10.4e6),
+    (105.0, 14.2e6, 12.9e6),
+];
+
+fn engine(rpm: f64, coupling: CylinderCoupling) -> Engine {
+    Engine::new(EngineParams {
+        initial_speed: rpm * RPM,
+        cylinder_coupling: coupling,
+        ..EngineParams::default()
+    })
+}
+
+/// Settled open-coupled engine, run one more second so every cylinder has completed cycles
+/// inside `step`.
+fn settled_open(rpm: f64) -> Engine {
+    let mut e = engine(rpm, CylinderCoupling::Open);
+    e.step(1.0);
+    e
+}
+
+/// Bank indicated power from the cylinders' IMEP: sum imep Vd n / 60 (two-stroke).
+fn bank_indicated_power(e: &Engine) -> f64 {
+    let vd = e.cylinder_params().swept_volume();
+    let n = e.outputs().shaft_speed / (2.0 * PI);
+    (1..=6).map(|i| e.cylinder_output(i, Q::Imep)).sum::<f64>() * vd * n
+}
+
+#[test]
+fn table2_through_the_engine() {
+    println!("load  rpm    p_scav  p_max  meas   err    p_comp meas   err   (MPa, bar)");
+    for (k, &(rpm, pm, pc)) in MEASURED.iter().enumerate() {
+        let e = settled_open(rpm);
+        let p_max = e.cylinder_mean(Q::PeakPressure);
+        let p_comp = e.cylinder_mean(Q::CompressionPressure);
+        let (e1, e2) = (p_max / pm - 1.0, p_comp / pc - 1.0);
+        println!(
+            "{:3}%  {rpm:5.1}  {:.3}   {:5.2}  {:5.2}  {:+.2}%  {:5.2}  {:5.2}  {:+.2}%",
+            [50, 75, 100][k],
+            e.outputs().scavenge_pressure / 1e5,
+            p_max / 1e6,
+            pm / 1e6,
+            e1 * 100.0,
+            p_comp / 1e6,
+            pc / 1e6,
+            e2 * 100.0
+        );
+        // six cylinders at one boundary: the same cycle within integration noise
+        for i in 1..=6 {
+            let d = e.cylinder_output(i, Q::PeakPressure) / p_max - 1.0;
+            assert!(d.abs() < 2e-3, "cylinder {i} p_max off the mean by {d:e}");
+        }
+        assert!(e1.abs() < 0.02, "p_max {:.3} MPa at {rpm} rpm", p_max / 1e6);
+        // p_comp: 2 % at MCR; 2.2 % at part load, where the mean value engine's receiver
+        // pressures (scavenge pressure ratio 50/75 % against the measured p_comp ratio) leave
+        // a 4 % spread between 50 and 75 % that no constant of the cylinder closes
+        let tol = if rpm > 100.0 { 0.02 } else { 0.022 };
+        assert!(
+            e2.abs() < tol,
+            "p_comp {:.3} MPa at {rpm} rpm",
+            p_comp / 1e6
+        );
+    }
+}
+
+#[test]
+fn bank_indicated_power_matches_the_mean_value_engine() {
+    for &(rpm, _, _) in &MEASURED {
+        let e = settled_open(rpm);
+        let bank = bank_indicated_power(&e);
+        let mvem = e.outputs().indicated_power;
+        let imep = e.cylinder_mean(Q::Imep);
+        println!(
+            "{rpm:5.1} rpm: IMEP {:.2} bar, bank {:.0} kW, MVEM {:.0} kW ({:+.2} %)",
+            imep / 1e5,
+            bank / 1e3,
+            mvem / 1e3,
+            (bank / mvem - 1.0) * 100.0
+        );
+        assert!((bank / mvem - 1.0).abs() < 0.03);
+    }
+}
+
+#[test]
+fn halving_the_crank_step_changes_pmax_by_less_than_0_2_percent() {
+    let base = CylinderParams::default();
+    println!(
+        "crank-angle step study through the engine, p_max MPa (default {:.2} deg)",
+        base.max_step.to_degrees()
+    );
+    for &(rpm, _, _) in &MEASURED {
+        let mut line = format!("{rpm:5.1} rpm:");
+        let mut pm = Vec::new();
+        for k in 0..4 {
+            let step = base.max_step * 2f64.powi(1 - k); // 2x, 1x, 1/2, 1/4
+            let p = CylinderParams {
+                max_step: step,
+                ..base.clone()
+            };
+            let mut e = engine(rpm, CylinderCoupling::Open).with_cylinder_params(p);
+            e.step(1.0);
+            let v = e.cylinder_mean(Q::PeakPressure);
+            line += &format!("  {:.2} deg: {:.4}", step.to_degrees(), v / 1e6);
+            pm.push(v);
+        }
+        let change = (pm[2] / pm[1] - 1.0).abs();
+        println!("{line}   halving the default: {:.3} %", change * 100.0);
+        assert!(change < 0.002, "{:.3} %", change * 100.0);
+    }
+}
+
+#[test]
+fn open_and_closed_coupling_agree_in_steady_state() {
+    for &rpm in &[105.0, 83.3] {
+        let open = settled_open(rpm);
+        let mut closed = engine(rpm, CylinderCoupling::Closed);
+        // the bank needs a little more rack than the MVEM at MCR: leave the governor headroom
+        closed.inputs.fuel_index = 1.1;
+        // let the air path find its own steady state with the cylinders' flows
+        closed.step(60.0);
+        let (mut pb, mut psc, mut n) = (0.0, 0.0, 0.0);
+        let (mut n_min, mut n_max) = (f64::INFINITY, f64::NEG_INFINITY);
+        let k = 2000;
+        for _ in 0..k {
+            closed.step(0.002);
+            let o = closed.outputs();
+            pb += o.brake_power / k as f64;
+            psc += o.scavenge_pressure / k as f64;
+            n += o.shaft_speed / k as f64;
+            n_min = n_min.min(o.shaft_speed);
+            n_max = n_max.max(o.shaft_speed);
+        }
+        let o = open.outputs();
+        let rows = [
+            ("brake power kW", o.brake_power / 1e3, pb / 1e3),
+            ("p_scav bar", o.scavenge_pressure / 1e5, psc / 1e5),
+            (
+                "p_max MPa",
+                open.cylinder_mean(Q::PeakPressure) / 1e6,
+                closed.cylinder_mean(Q::PeakPressure) / 1e6,
+            ),
+            ("speed rpm", o.shaft_speed / RPM, n / RPM),
+        ];
+        println!(
+            "{rpm} rpm: speed ripple {:.3} rpm peak to peak",
+            (n_max - n_min) / RPM
+        );
+        for (name, a, b) in rows {
+            println!(
+                "  {name:15} open {a:9.3}  closed {b:9.3}  ({:+.2} %)",
+                (b / a - 1.0) * 100.0
+            );
+        }
+        for (name, a, b) in rows {
+            // 2 % at MCR. At 50 % load the closed engine settles ~6 % higher in scavenge
+            // pressure and ~4 % in p_max: the bank's air flow and exhaust enthalpy at part load
+            // differ from MVEM (1), (6) (the bank passes ~25 % more air, and the governor sees
+            // part of the firing ripple, +0.6 % speed); calibrating the cylinders' gas exchange
+            // against (1), (6) at part load is open work. The bound there guards the coupling
+            // against regressions, not the physics.
+            let tol = if rpm > 100.0 { 0.02 } else { 0.07 };
+            assert!((b / a - 1.0).abs() < tol, "{name}: open {a}, closed {b}");
+        }
+        assert!(n_max > n_min, "closed coupling shows no speed ripple");
+    }
+}
+
+#[test]
+fn paper_manoeuvre_in_closed_coupling() {
+    let mut e = engine(105.0, CylinderCoupling::Closed);
+    e.inputs.fuel_index = 1.1; // rack limit above the MCR rack (see the steady comparison)
+    let dt = 0.01;
+    let schedule = [(0.0, 105.0), (60.0, 83.3), (180.0, 95.5)];
+    let mut worst_after_30 = [0.0f64; 3];
+    // the governor's view: the mean over the last 0.5 s (the instantaneous speed carries the
+    // firing ripple of the closed coupling)
+    let mut window = [0.0f64; 50];
+    let mut ripple = 0.0f64;
+    for i in 0..(300.0 / dt) as usize {
+        let t = i as f64 * dt;
+        let k = schedule.iter().rposition(|&(ts, _)| t >= ts).unwrap();
+        let (t_step, n_set) = schedule[k];
+        e.inputs.speed_setpoint = n_set * RPM;
+        e.step(dt);
+        let o = e.outputs();
+        window[i % window.len()] = o.shaft_speed / RPM;
+        let n = window.iter().sum::<f64>() / window.len() as f64;
+        if t > 1.0 {
+            ripple = ripple.max((o.shaft_speed / RPM - n).abs());
+        }
+        assert!(
+            n.is_finite() && o.scavenge_pressure.is_finite() && o.brake_power.is_finite(),
+            "non-finite at t = {t}"
+        );
+        for i in 1..=6 {
+            assert!(e.cylinder_output(i, Q::Pressure).is_finite());
+        }
+        if t - t_step > 30.0 {
+            worst_after_30[k] = worst_after_30[k].max((n - n_set).abs());
+        }
+    }
+    println!(
+        "closed coupling: worst error of the 0.5 s mean speed 30 s after each step \
+         {worst_after_30:?} rpm; largest instantaneous deviation from it {ripple:.2} rpm"
+    );
+    for w in worst_after_30 {
+        assert!(w < 0.5, "speed error {w} rpm 30 s after a step");
+    }
+}
+
+#[test]
+fn mean_value_mode_reports_zero_cylinder_outputs_and_surrogate_is_rejected() {
+    let mut e = Engine::new(EngineParams {
+        cylinder_model: CylinderModel::MeanValue,
+        ..EngineParams::default()
+    });
+    e.step(1.0);
+    for i in 1..=6 {
+        assert_eq!(e.cylinder_output(i, Q::PeakPressure), 0.0);
+        assert_eq!(e.cylinder_output(i, Q::Pressure), 0.0);
+    }
+    let p = EngineParams {
+        cylinder_model: CylinderModel::Surrogate,
+        ..EngineParams::default()
+    };
+    let err = p.validate().unwrap_err();
+    assert!(err.contains("surrogate"), "{err}");
+}
+
+#[test]
+fn state_restore_is_bit_for_bit_in_closed_coupling() {
+    use marine_diesel::snapshot::{from_bytes, to_bytes};
+    let mut a = engine(105.0, CylinderCoupling::Closed);
+    a.step(0.37);
+    let bytes = to_bytes(&a);
+    let mut b = engine(83.3, CylinderCoupling::Open);
+    from_bytes(&mut b, &bytes).unwrap();
+    a.step(1.0);
+    b.step(1.0);
+    assert_eq!(to_bytes(&a), to_bytes(&b));
+    assert_eq!(
+        a.outputs().shaft_speed.to_bits(),
+        b.outputs().shaft_speed.to_bits()
+    );
+}
