@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MarineDiesel" guid="{ff0b3424-2fca-8f5e-97bf-c1952c67f883}" description="MAN B&amp;W 6S60MC marine two-stroke diesel: mean value engine model with crank-angle cylinders" version="0.1.0" license="MIT" generationTool="MarineDiesel package-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MarineDiesel" guid="{bb4401ee-1e58-860b-b64e-0216fa63a20c}" description="MAN B&amp;W 6S60MC marine two-stroke diesel: mean value engine model with crank-angle cylinders" version="0.1.0" license="MIT" generationTool="MarineDiesel package-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MarineDiesel" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad/s">
@@ -12,6 +12,9 @@
     </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>
@@ -46,6 +49,9 @@
     <SimpleType name="Torque">
       <Real quantity="Torque" unit="N.m"/>
     </SimpleType>
+    <SimpleType name="Force">
+      <Real quantity="Force" unit="N"/>
+    </SimpleType>
     <SimpleType name="Power">
       <Real quantity="Power" unit="W" displayUnit="kW"/>
     </SimpleType>
@@ -75,7 +81,7 @@
   <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
   <ModelVariables>
     <ScalarVariable name="fuelIndex" valueReference="1" description="Fuel index (rack), 1 = rated fuel per cycle; with the governor on, the upper rack limit" causality="input" variability="continuous">
-      <Real start="1.0000432053916009" min="0" max="1.1"/>
+      <Real start="1.0000432053524335" min="0" max="1.1"/>
     </ScalarVariable>
     <ScalarVariable name="loadTorque" valueReference="2" description="External load torque on the shaft (added to the propeller law if enabled)" causality="input" variability="continuous">
       <Real declaredType="Torque" unit="N.m" start="0" min="-10000000" max="10000000"/>
@@ -100,6 +106,12 @@
     </ScalarVariable>
     <ScalarVariable name="coolingWaterTemperature" valueReference="15" description="Intercooler cooling water inlet temperature" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="ThermodynamicTemperature" unit="K" displayUnit="degC" start="298.15" min="273.15" max="333.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinderModel" valueReference="16" description="Cylinder model code: 0 = crankAngle (six crank-angle cylinders), 1 = surrogate (not available yet: rejected), 2 = meanValue (mean value cylinders only, fastest)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" min="0" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinderCoupling" valueReference="17" description="Crank-angle cylinder coupling code: 0 = open (mean value model drives shaft and receivers, cylinders follow), 1 = closed (cylinder torque drives the shaft, cylinder flows drive the receivers)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" min="0" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="shaftSpeed" valueReference="100" description="Crankshaft speed" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm"/>
@@ -179,6 +191,138 @@
     <ScalarVariable name="fuelPerCycle" valueReference="125" description="Fuel injected per cylinder per cycle" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Mass" unit="kg"/>
     </ScalarVariable>
+    <ScalarVariable name="peakPressure" valueReference="126" description="Peak cylinder pressure, mean of the six cylinders&apos; last complete cycles (0 in meanValue mode)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="compressionPressure" valueReference="127" description="Compression pressure, mean of the six cylinders&apos; last complete cycles (0 in meanValue mode)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[1].pressure" valueReference="1001" description="Cylinder pressure (instantaneous), cylinder 1" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[2].pressure" valueReference="1002" description="Cylinder pressure (instantaneous), cylinder 2" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[3].pressure" valueReference="1003" description="Cylinder pressure (instantaneous), cylinder 3" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[4].pressure" valueReference="1004" description="Cylinder pressure (instantaneous), cylinder 4" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[5].pressure" valueReference="1005" description="Cylinder pressure (instantaneous), cylinder 5" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[6].pressure" valueReference="1006" description="Cylinder pressure (instantaneous), cylinder 6" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[1].temperature" valueReference="1101" description="Mean cylinder gas temperature (instantaneous), cylinder 1" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="ThermodynamicTemperature" unit="K" displayUnit="degC"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[2].temperature" valueReference="1102" description="Mean cylinder gas temperature (instantaneous), cylinder 2" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="ThermodynamicTemperature" unit="K" displayUnit="degC"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[3].temperature" valueReference="1103" description="Mean cylinder gas temperature (instantaneous), cylinder 3" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="ThermodynamicTemperature" unit="K" displayUnit="degC"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[4].temperature" valueReference="1104" description="Mean cylinder gas temperature (instantaneous), cylinder 4" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="ThermodynamicTemperature" unit="K" displayUnit="degC"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[5].temperature" valueReference="1105" description="Mean cylinder gas temperature (instantaneous), cylinder 5" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="ThermodynamicTemperature" unit="K" displayUnit="degC"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[6].temperature" valueReference="1106" description="Mean cylinder gas temperature (instantaneous), cylinder 6" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="ThermodynamicTemperature" unit="K" displayUnit="degC"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[1].peakPressure" valueReference="1201" description="Peak pressure of the last complete cycle, cylinder 1" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[2].peakPressure" valueReference="1202" description="Peak pressure of the last complete cycle, cylinder 2" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[3].peakPressure" valueReference="1203" description="Peak pressure of the last complete cycle, cylinder 3" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[4].peakPressure" valueReference="1204" description="Peak pressure of the last complete cycle, cylinder 4" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[5].peakPressure" valueReference="1205" description="Peak pressure of the last complete cycle, cylinder 5" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[6].peakPressure" valueReference="1206" description="Peak pressure of the last complete cycle, cylinder 6" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[1].compressionPressure" valueReference="1301" description="Compression pressure of the last complete cycle, cylinder 1" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[2].compressionPressure" valueReference="1302" description="Compression pressure of the last complete cycle, cylinder 2" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[3].compressionPressure" valueReference="1303" description="Compression pressure of the last complete cycle, cylinder 3" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[4].compressionPressure" valueReference="1304" description="Compression pressure of the last complete cycle, cylinder 4" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[5].compressionPressure" valueReference="1305" description="Compression pressure of the last complete cycle, cylinder 5" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[6].compressionPressure" valueReference="1306" description="Compression pressure of the last complete cycle, cylinder 6" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[1].imep" valueReference="1401" description="Indicated mean effective pressure of the last complete cycle, cylinder 1" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[2].imep" valueReference="1402" description="Indicated mean effective pressure of the last complete cycle, cylinder 2" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[3].imep" valueReference="1403" description="Indicated mean effective pressure of the last complete cycle, cylinder 3" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[4].imep" valueReference="1404" description="Indicated mean effective pressure of the last complete cycle, cylinder 4" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[5].imep" valueReference="1405" description="Indicated mean effective pressure of the last complete cycle, cylinder 5" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[6].imep" valueReference="1406" description="Indicated mean effective pressure of the last complete cycle, cylinder 6" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[1].peakPressureAngle" valueReference="1501" description="Crank angle of the peak pressure after TDC, last complete cycle, cylinder 1" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[2].peakPressureAngle" valueReference="1502" description="Crank angle of the peak pressure after TDC, last complete cycle, cylinder 2" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[3].peakPressureAngle" valueReference="1503" description="Crank angle of the peak pressure after TDC, last complete cycle, cylinder 3" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[4].peakPressureAngle" valueReference="1504" description="Crank angle of the peak pressure after TDC, last complete cycle, cylinder 4" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[5].peakPressureAngle" valueReference="1505" description="Crank angle of the peak pressure after TDC, last complete cycle, cylinder 5" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[6].peakPressureAngle" valueReference="1506" description="Crank angle of the peak pressure after TDC, last complete cycle, cylinder 6" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[1].tangentialForce" valueReference="1601" description="Tangential force on the crank pin (instantaneous; torque = force x crank radius), cylinder 1" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[2].tangentialForce" valueReference="1602" description="Tangential force on the crank pin (instantaneous; torque = force x crank radius), cylinder 2" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[3].tangentialForce" valueReference="1603" description="Tangential force on the crank pin (instantaneous; torque = force x crank radius), cylinder 3" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[4].tangentialForce" valueReference="1604" description="Tangential force on the crank pin (instantaneous; torque = force x crank radius), cylinder 4" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[5].tangentialForce" valueReference="1605" description="Tangential force on the crank pin (instantaneous; torque = force x crank radius), cylinder 5" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder[6].tangentialForce" valueReference="1606" description="Tangential force on the crank pin (instantaneous; torque = force x crank radius), cylinder 6" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
     <ScalarVariable name="blowerOn" valueReference="200" description="Auxiliary blower running" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
@@ -191,8 +335,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="10" dependencies=""/>
-      <Unknown index="11" dependencies=""/>
       <Unknown index="12" dependencies=""/>
       <Unknown index="13" dependencies=""/>
       <Unknown index="14" dependencies=""/>
@@ -220,10 +362,54 @@
       <Unknown index="36" dependencies=""/>
       <Unknown index="37" dependencies=""/>
       <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="10"/>
-      <Unknown index="11"/>
       <Unknown index="12"/>
       <Unknown index="13"/>
       <Unknown index="14"/>
@@ -251,6 +437,52 @@
       <Unknown index="36"/>
       <Unknown index="37"/>
       <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -13,16 +13,18 @@
 //!   The cylinders give pressure traces and cycle figures; nothing flows back.
 //! - [`CylinderModel::CrankAngle`] with [`CylinderCoupling::Closed`]: the cylinders drive the
 //!   engine. Scheme per MVEM sub-step h (50 ms):
-//!   1. the rack comes from the governor at the sub-step's start; it reads the mean speed
-//!      over the last sub-step (with the 50 ms sub-step the 10.5 Hz firing ripple would alias
-//!      into the rack if it read the instantaneous speed). A mean over a whole firing interval
-//!      was tried and rejected: its delay (up to ~0.15 s at part load) destabilises the PI
-//!      loop at the default gain (crossover ~15 1/s). With short caller steps the governor
-//!      still sees part of the ripple, which biases the mean speed by +0.1 % (MCR) to +0.6 %
-//!      (50 % load) — see tests/engine_cylinders.rs;
-//!   2. the bank and the shaft advance together in crank-angle steps of at most
-//!      `CylinderParams::max_step` (1 deg): shaft J dω/dt = Σ F_T R (instantaneous) - T_f -
-//!      T_load (explicit Euler per crank step), receivers frozen. The speed ripple is real;
+//!   1. the rack comes from the governor at the sub-step's start; it reads the moving mean of
+//!      the speed over the last firing interval (12 shaft steps of ~5 deg), as a governor
+//!      filters its pick-up: fed the instantaneous speed it would put the 6th-order ripple
+//!      into the rack, in phase with the injections (rack swinging +-0.1 at the default gain,
+//!      cylinders fuelled unevenly). A sample-and-hold mean per firing interval was tried and
+//!      rejected: its delay (up to ~0.15 s at part load) destabilises the PI loop at the
+//!      default gain (crossover ~15 1/s); the moving mean delays by half an interval;
+//!   2. the bank and the shaft advance together in shaft steps of 5 deg (12 per firing
+//!      interval; the bank splits each into its own steps of at most
+//!      `CylinderParams::max_step`, 1 deg): shaft J dω/dt = Σ F_T R (mean over the 5 deg) -
+//!      T_f - T_load (explicit Euler per shaft step), receivers frozen. The speed ripple is
+//!      real;
 //!   3. the bank's mean flows over the sub-step (scavenge air out of the scavenge receiver,
 //!      exhaust mass and enthalpy into the exhaust receiver) replace MVEM (1) and (6) in an
 //!      RK4 sub-step of the air path (turbocharger, receivers, governor integral) with the shaft
@@ -148,11 +150,12 @@ pub(crate) struct BankMeans {
     /// Net exhaust gas out of the cylinders, kg/s, and its sensible enthalpy (ref. 298.15 K), W.
     pub exh_flow: f64,
     pub exh_enthalpy: f64,
-    /// Mean shaft speed over the last sub-step, rad/s: the governor's measurement.
+    /// The governor's speed measurement, rad/s: the moving mean over the last
+    /// `SPEED_RING` shaft steps (about one firing interval).
     pub omega_mean: f64,
-    /// Integral of the speed over time and the time, over the last sub-step.
-    pub omega_int: f64,
-    pub omega_time: f64,
+    /// Speeds of the last `SPEED_RING` shaft steps, and where the next one goes.
+    pub ring: [f64; SPEED_RING],
+    pub ring_pos: u64,
 }
 
 impl Snapshot for BankMeans {
@@ -163,13 +166,17 @@ impl Snapshot for BankMeans {
         self.exh_flow.visit(s);
         self.exh_enthalpy.visit(s);
         self.omega_mean.visit(s);
-        self.omega_int.visit(s);
-        self.omega_time.visit(s);
+        self.ring.visit(s);
+        s.u64(&mut self.ring_pos);
     }
 }
 
 /// Reference temperature of the cylinder model's sensible enthalpies, K.
 const H_REF_T: f64 = 298.15;
+/// Crank angle of one shaft step in closed coupling, rad (5 deg).
+const SHAFT_STEP: f64 = 5.0 * PI / 180.0;
+/// Shaft steps in the governor's moving mean: 12 x 5 deg, about one firing interval (60 deg).
+pub(crate) const SPEED_RING: usize = 12;
 /// Revolutions run at a frozen boundary to warm the bank after a settle (cyclic convergence of
 /// p_max to < 1e-4 takes 4-6 cycles; see tests/engine_cylinders.rs).
 const WARM_REVOLUTIONS: usize = 10;
@@ -273,6 +280,13 @@ impl Engine {
         &self.cyl
     }
 
+    /// The boundary the cylinders see now (receiver states, speed, actual rack and its fuel).
+    pub fn cylinder_boundary(&self) -> Boundary {
+        let x = *self.state();
+        let (_, a) = self.derivatives(&x, RackMode::Normal);
+        self.boundary_now(&x, a.rack, a.cyl.fuel_per_cycle)
+    }
+
     /// The boundary the cylinders see at state `x` with rack `rack` and fuel per cycle `fuel`.
     fn boundary_now(&self, x: &crate::engine::State, rack: f64, fuel: f64) -> Boundary {
         Boundary {
@@ -325,17 +339,17 @@ impl Engine {
             } else {
                 0.0
             };
-        let max_step = self.cyl.bank.cylinder(0).params.max_step.max(1e-3);
-        let n = ((x0.omega * h / max_step).ceil() as usize).clamp(1, 100_000);
+        // shaft steps of 5 deg (12 per firing interval) resolve the 6th-order ripple; the bank
+        // splits each into its own crank-angle steps (<= max_step)
+        let n = ((x0.omega * h / SHAFT_STEP).ceil() as usize).clamp(1, 100_000);
         let dt = h / n as f64;
         let mut omega = x0.omega;
         let mut sum = BankFlows::default();
-        let mut omega_mean = if self.cyl.means.active {
-            self.cyl.means.omega_mean
+        let (mut ring, mut pos) = if self.cyl.means.active {
+            (self.cyl.means.ring, self.cyl.means.ring_pos)
         } else {
-            x0.omega
+            ([x0.omega; SPEED_RING], 0)
         };
-        let (mut omega_int, mut omega_time) = (0.0, 0.0);
         for _ in 0..n {
             b.speed = omega;
             let f = self.cyl.bank.advance_time(dt, &b);
@@ -347,17 +361,15 @@ impl Engine {
                 };
             let acc = shaft::acceleration(omega, f.torque, friction::torque(omega), load);
             let omega1 = (omega + dt * acc).clamp(0.0, SHAFT_SPEED_MAX);
-            omega_int += 0.5 * (omega + omega1) * dt;
-            omega_time += dt;
+            ring[(pos as usize) % SPEED_RING] = 0.5 * (omega + omega1);
+            pos = (pos + 1) % SPEED_RING as u64;
             omega = omega1;
             sum.torque += f.torque * dt;
             sum.scav_mass_in += f.scav_mass_in;
             sum.exh_mass_out += f.exh_mass_out;
             sum.exh_enthalpy_out += f.exh_enthalpy_out;
         }
-        if omega_time > 0.0 {
-            omega_mean = omega_int / omega_time;
-        }
+        let omega_mean = ring.iter().sum::<f64>() / SPEED_RING as f64;
         self.cyl.means = BankMeans {
             active: true,
             torque: sum.torque / h,
@@ -365,8 +377,8 @@ impl Engine {
             exh_flow: sum.exh_mass_out / h,
             exh_enthalpy: sum.exh_enthalpy_out / h,
             omega_mean,
-            omega_int,
-            omega_time,
+            ring,
+            ring_pos: pos,
         };
         // air path and governor over the sub-step with the shaft held at its mean speed
         self.state_mut().omega = omega_mean;
@@ -414,8 +426,8 @@ impl Engine {
                 exh_flow: rev.exh_mass_out / period,
                 exh_enthalpy: rev.exh_enthalpy_out / period,
                 omega_mean: x.omega,
-                omega_int: 0.0,
-                omega_time: 0.0,
+                ring: [x.omega; SPEED_RING],
+                ring_pos: 0,
             };
         }
         self.refresh_outputs();

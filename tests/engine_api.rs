@@ -257,7 +257,10 @@ fn blower_switches_with_hysteresis_on_a_slow_down() {
 
 #[test]
 fn mean_value_mode_is_fast() {
-    let mut e = Engine::new(EngineParams::default());
+    let mut e = Engine::new(EngineParams {
+        cylinder_model: marine_diesel::engine_cylinders::CylinderModel::MeanValue,
+        ..EngineParams::default()
+    });
     let t0 = std::time::Instant::now();
     e.step(600.0);
     let wall = t0.elapsed().as_secs_f64();

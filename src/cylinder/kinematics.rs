@@ -88,12 +88,13 @@ mod tests {
 
     #[test]
     fn dead_centres_and_derivatives() {
-        let g = Geometry::new(&CylinderParams::default());
+        let p = CylinderParams::default();
+        let g = Geometry::new(&p);
         let tdc = g.at(0.0);
         let bdc = g.at(std::f64::consts::PI);
         assert!(tdc.x.abs() < 1e-12);
         assert!((bdc.x - 2.292).abs() < 1e-9, "{}", bdc.x);
-        assert!((bdc.volume / tdc.volume - 18.0).abs() < 1e-9);
+        assert!((bdc.volume / tdc.volume - p.compression_ratio).abs() < 1e-9);
         // derivatives against central differences
         for k in 0..36 {
             let phi = k as f64 * 0.17 + 0.05;

@@ -25,6 +25,8 @@ pub enum Quantity {
     AngularVelocity,
     Angle,
     Torque,
+    /// Force, N (the crank mechanism's forces).
+    Force,
     Power,
     Pressure,
     Temperature,
@@ -37,10 +39,11 @@ pub enum Quantity {
 }
 
 /// All quantities, in the order their types and units appear in the model description.
-pub const ALL_QUANTITIES: [Quantity; 11] = [
+pub const ALL_QUANTITIES: [Quantity; 12] = [
     Quantity::AngularVelocity,
     Quantity::Angle,
     Quantity::Torque,
+    Quantity::Force,
     Quantity::Power,
     Quantity::Pressure,
     Quantity::Temperature,
@@ -90,6 +93,7 @@ impl Quantity {
             Quantity::AngularVelocity => Some("AngularVelocity"),
             Quantity::Angle => Some("Angle"),
             Quantity::Torque => Some("Torque"),
+            Quantity::Force => Some("Force"),
             Quantity::Power => Some("Power"),
             Quantity::Pressure => Some("Pressure"),
             Quantity::Temperature => Some("ThermodynamicTemperature"),
@@ -107,6 +111,7 @@ impl Quantity {
             Quantity::AngularVelocity => Some("rad/s"),
             Quantity::Angle => Some("rad"),
             Quantity::Torque => Some("N.m"),
+            Quantity::Force => Some("N"),
             Quantity::Power => Some("W"),
             Quantity::Pressure => Some("Pa"),
             Quantity::Temperature => Some("K"),
@@ -126,6 +131,12 @@ impl Quantity {
             Quantity::Torque => BaseUnit {
                 kg: 1,
                 m: 2,
+                s: -2,
+                ..b
+            },
+            Quantity::Force => BaseUnit {
+                kg: 1,
+                m: 1,
                 s: -2,
                 ..b
             },

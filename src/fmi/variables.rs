@@ -10,8 +10,16 @@
 //!
 //! Value reference blocks: 1..=9 inputs, 10..=49 parameters, 100..=199 Real outputs,
 //! 200..=249 Boolean outputs, 1000 + 100*k + i the k-th per-cylinder quantity of cylinder i.
+//!
+//! Coded parameters: `cylinderModel` and `cylinderCoupling` choose among named options. The
+//! FMU has no Integer or Enumeration dispatch (fmi2Get/SetInteger are not wired), so they are
+//! Real parameters holding an integer code, listed in [`CODED`] and in their descriptions:
+//! `cylinderModel` 0 = crankAngle (default), 1 = surrogate (not available yet: rejected at
+//! fmi2ExitInitializationMode), 2 = meanValue; `cylinderCoupling` 0 = open (default),
+//! 1 = closed. A value is rounded to the nearest code.
 
 use super::units::Quantity;
+use crate::engine_cylinders::{CylinderCoupling, CylinderModel, CylinderQuantity};
 use crate::{Engine, EngineParams};
 use std::collections::HashMap;
 use std::sync::OnceLock;
@@ -144,6 +152,9 @@ impl Table {
     }
 }
 
+/// Real parameters that hold an integer code (see the module doc); a set value is rounded.
+pub const CODED: [&str; 2] = ["cylinderModel", "cylinderCoupling"];
+
 /// Number of cylinders the indexed names run over.
 pub const CYLINDERS: usize = 6;
 
@@ -167,6 +178,69 @@ pub fn push_per_cylinder(
         let name = format!("cylinder[{i}].{field}");
         let d = format!("{description}, cylinder {i}");
         t.push_indexed(real_out(cylinder_vr(k, i), &name, q, du, &d, get), i);
+    }
+}
+
+/// The per-cylinder outputs; all read 0 in meanValue mode (no crank-angle cylinders).
+fn push_cylinder_outputs(t: &mut Table) {
+    use CylinderQuantity as C;
+    use Quantity::*;
+    let bar = Some("bar");
+    let deg = Some("deg");
+    let degc = Some("degC");
+    let rows: [(&str, Quantity, Option<&'static str>, &str, RealGet); 7] = [
+        (
+            "pressure",
+            Pressure,
+            bar,
+            "Cylinder pressure (instantaneous)",
+            |e, i| e.cylinder_output(i, C::Pressure),
+        ),
+        (
+            "temperature",
+            Temperature,
+            degc,
+            "Mean cylinder gas temperature (instantaneous)",
+            |e, i| e.cylinder_output(i, C::Temperature),
+        ),
+        (
+            "peakPressure",
+            Pressure,
+            bar,
+            "Peak pressure of the last complete cycle",
+            |e, i| e.cylinder_output(i, C::PeakPressure),
+        ),
+        (
+            "compressionPressure",
+            Pressure,
+            bar,
+            "Compression pressure of the last complete cycle",
+            |e, i| e.cylinder_output(i, C::CompressionPressure),
+        ),
+        (
+            "imep",
+            Pressure,
+            bar,
+            "Indicated mean effective pressure of the last complete cycle",
+            |e, i| e.cylinder_output(i, C::Imep),
+        ),
+        (
+            "peakPressureAngle",
+            Angle,
+            deg,
+            "Crank angle of the peak pressure after TDC, last complete cycle",
+            |e, i| e.cylinder_output(i, C::PeakPressureAngle),
+        ),
+        (
+            "tangentialForce",
+            Force,
+            None,
+            "Tangential force on the crank pin (instantaneous; torque = force x crank radius)",
+            |e, i| e.cylinder_output(i, C::TangentialForce),
+        ),
+    ];
+    for (k, (field, q, du, d, get)) in rows.into_iter().enumerate() {
+        push_per_cylinder(t, k as u32, field, q, du, d, get);
     }
 }
 
@@ -382,6 +456,40 @@ fn build() -> Table {
         |e, _, v| e.params.cooling_water_temperature = v,
     ));
 
+    t.push(real_settable(
+        16,
+        "cylinderModel",
+        Parameter,
+        Dimensionless,
+        None,
+        "Cylinder model code: 0 = crankAngle (six crank-angle cylinders), 1 = surrogate (not \
+         available yet: rejected), 2 = meanValue (mean value cylinders only, fastest)",
+        (0.0, 2.0),
+        |e, _| e.params.cylinder_model.code() as f64,
+        |e, _, v| {
+            if let Some(m) = CylinderModel::from_code(v.round().clamp(0.0, 2.0) as u64) {
+                e.params.cylinder_model = m;
+            }
+        },
+    ));
+    t.push(real_settable(
+        17,
+        "cylinderCoupling",
+        Parameter,
+        Dimensionless,
+        None,
+        "Crank-angle cylinder coupling code: 0 = open (mean value model drives shaft and \
+         receivers, cylinders follow), 1 = closed (cylinder torque drives the shaft, cylinder \
+         flows drive the receivers)",
+        (0.0, 1.0),
+        |e, _| e.params.cylinder_coupling.code() as f64,
+        |e, _, v| {
+            if let Some(c) = CylinderCoupling::from_code(v.round().clamp(0.0, 1.0) as u64) {
+                e.params.cylinder_coupling = c;
+            }
+        },
+    ));
+
     // Real outputs.
     let outs: [OutRow; 26] = [
         (
@@ -591,6 +699,25 @@ fn build() -> Table {
     for (vr, name, q, du, d, get) in outs {
         t.push(real_out(vr, name, q, du, d, get));
     }
+    t.push(real_out(
+        126,
+        "peakPressure",
+        Pressure,
+        bar,
+        "Peak cylinder pressure, mean of the six cylinders' last complete cycles (0 in \
+         meanValue mode)",
+        |e, _| e.cylinder_mean(CylinderQuantity::PeakPressure),
+    ));
+    t.push(real_out(
+        127,
+        "compressionPressure",
+        Pressure,
+        bar,
+        "Compression pressure, mean of the six cylinders' last complete cycles (0 in \
+         meanValue mode)",
+        |e, _| e.cylinder_mean(CylinderQuantity::CompressionPressure),
+    ));
+    push_cylinder_outputs(&mut t);
 
     // Boolean outputs.
     t.push(bool_out(
@@ -676,7 +803,17 @@ mod tests {
                 } => {
                     let x = lo + 0.37 * (hi - lo);
                     set(&mut e, v.index, x);
-                    assert_eq!(get(&e, v.index), x, "{}", v.name);
+                    // coded parameters round to the nearest code
+                    let want = if CODED.contains(&v.name.as_str()) {
+                        x.round()
+                    } else {
+                        x
+                    };
+                    assert_eq!(get(&e, v.index), want, "{}", v.name);
+                    if CODED.contains(&v.name.as_str()) {
+                        set(&mut e, v.index, hi);
+                        assert_eq!(get(&e, v.index), hi, "{}", v.name);
+                    }
                 }
                 Access::Boolean {
                     get,
@@ -695,11 +832,11 @@ mod tests {
     fn per_cylinder_outputs_get_structured_names_and_their_index() {
         let mut t = build();
         let n = t.vars.len();
-        // A stand-in getter: the cylinder number itself.
+        // A stand-in getter: the cylinder number itself (block k = 9, unused by the table).
         push_per_cylinder(
             &mut t,
-            0,
-            "pressure",
+            9,
+            "testQuantity",
             Quantity::Pressure,
             Some("bar"),
             "Cylinder pressure",
@@ -709,8 +846,8 @@ mod tests {
         assert_eq!(t.vars.len(), n + CYLINDERS);
         let e = Engine::new(EngineParams::default());
         for i in 1..=CYLINDERS {
-            let v = t.by_name(&format!("cylinder[{i}].pressure")).unwrap();
-            assert_eq!(v.vr, 1000 + i as u32);
+            let v = t.by_name(&format!("cylinder[{i}].testQuantity")).unwrap();
+            assert_eq!(v.vr, 1900 + i as u32);
             assert_eq!(t.by_vr(v.vr).unwrap().name, v.name);
             match v.access {
                 Access::Real { get, .. } => assert_eq!(get(&e, v.index), i as f64),
