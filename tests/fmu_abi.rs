@@ -278,7 +278,11 @@ fn reset_returns_to_the_instantiated_state_time_included() {
     assert_eq!(a.get_real(&[vr("fuelIndex")]).0, ERROR);
     assert_eq!(a.setup(0.0), OK);
     assert_eq!(a.enter_init(), OK);
-    assert_eq!(a.real("fuelIndex"), 1.0, "start value again");
+    let start = marine_diesel::fmi::variables::table()
+        .by_name("fuelIndex")
+        .and_then(|v| v.start)
+        .unwrap();
+    assert_eq!(a.real("fuelIndex"), start, "start value again");
     assert_eq!(a.exit_init(), OK);
     assert_eq!(a.time(), 0.0);
     let b = Inst::initialized("fresh");
