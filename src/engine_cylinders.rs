@@ -22,7 +22,7 @@
 //!      default gain (crossover ~15 1/s); the moving mean delays by half an interval;
 //!   2. the bank and the shaft advance together in shaft steps of 5 deg (12 per firing
 //!      interval; the bank splits each into its own steps of at most
-//!      `CylinderParams::max_step`, 1 deg): shaft J dω/dt = Σ F_T R (mean over the 5 deg) -
+//!      `CylinderParams::max_step`, 1.5 deg at MCR): shaft J dω/dt = Σ F_T R (mean over the 5 deg) -
 //!      T_f - T_load (explicit Euler per shaft step), receivers frozen. The speed ripple is
 //!      real;
 //!   3. the bank's mean flows over the sub-step (scavenge air out of the scavenge receiver,

@@ -162,7 +162,10 @@ fn gas_exchange_and_temperatures_are_plausible() {
 fn trace_is_an_indicator_diagram() {
     let p = CylinderParams::default();
     let r = run_to_steady(&p, &engine_boundary(1.0), p.max_step, 60, 1e-6, true);
-    assert_eq!(r.trace.len(), 360);
+    assert_eq!(
+        r.trace.len(),
+        (2.0 * std::f64::consts::PI / p.max_step).round() as usize
+    );
     // closed p dV integral of the trace equals the cycle's work
     let mut w = 0.0;
     for i in 0..r.trace.len() {

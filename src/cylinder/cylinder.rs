@@ -18,7 +18,7 @@ use super::gas_exchange::{orifice, port_cda, valve_cda};
 use super::gas_props::{enthalpy, props, R_GAS};
 use super::heat_transfer::{gas_velocity, woschni, woschni_factor};
 use super::injection::{ignition_delay, start_of_injection};
-use super::kinematics::Geometry;
+use super::kinematics::{Geometry, Kin};
 use super::params::CylinderParams;
 use super::wiebe::DoubleWiebe;
 use crate::snapshot::{Slots, Snapshot};
@@ -193,6 +193,19 @@ struct Ctx {
     valve_shift: f64,
 }
 
+/// Kinematics at the end of the last step, which is the next step's start: saves one
+/// sin/cos and sqrt per step. Keyed by the exact angle; not part of the state (a snapshot
+/// visit invalidates it).
+#[derive(Debug, Clone, Copy, Default)]
+struct KinCache(Option<(f64, Kin)>);
+
+/// A cache is not state: two cylinders are equal whatever their caches hold.
+impl PartialEq for KinCache {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
 /// One cylinder of the engine.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Cylinder {
@@ -216,6 +229,7 @@ pub struct Cylinder {
     last_step: f64,
     /// Woschni's constant factor times `params.woschni_scale` (derived from the parameters).
     woschni_factor: f64,
+    kin_cache: KinCache,
 }
 
 /// Bring an angle into the cycle window [pi, 3 pi).
@@ -242,6 +256,7 @@ impl Cylinder {
             first_partial: true,
             last_step: 0.0,
             woschni_factor: 0.0,
+            kin_cache: KinCache(None),
         };
         c.reset(&super::boundary::representative_boundary(1.0), 0.0);
         c
@@ -252,6 +267,7 @@ impl Cylinder {
     /// not counted (no fuel until the next injection).
     pub fn reset(&mut self, b: &Boundary, crank: f64) {
         self.geom = Geometry::new(&self.params);
+        self.kin_cache = KinCache(None);
         self.woschni_factor = self.params.woschni_scale * woschni_factor(self.params.bore);
         self.phi = cycle_angle(crank - self.phase);
         let k = self.geom.at(self.phi);
@@ -368,13 +384,13 @@ impl Cylinder {
     fn rhs(
         &self,
         phi: f64,
+        kin: &Kin,
         y: &[f64; NY],
         c: &Ctx,
         hw_frozen: Option<f64>,
     ) -> ([f64; NY], f64, f64) {
         let p = &self.params;
         let g = &self.geom;
-        let kin = g.at(phi);
         let m = y[M].max(1e-6);
         let temp = y[T].clamp(150.0, 4000.0);
         let x = (y[MB] / m).clamp(0.0, 1.0);
@@ -530,12 +546,25 @@ impl Cylinder {
             return fl;
         }
         let c = self.context(b);
-        let n = (dphi / self.params.max_step.max(1e-4)).ceil().max(1.0);
+        let n = (dphi / self.step_at(c.omega_true)).ceil().max(1.0);
         let h0 = dphi / n;
+        // Between exhaust valve closing and opening (ports closed too) nothing flows: the step
+        // may be `closed_step_factor` longer there.
+        let closed_from = self.params.evc + c.valve_shift;
+        let closed_to = TWO_PI + self.params.evo + c.valve_shift;
+        let coarse = h0 * self.params.closed_step_factor.clamp(1.0, 3.0);
         let mut acc = [0.0; NACC];
         let mut left = dphi;
         while left > 1e-12 {
-            let h = h0.min(left).min(3.0 * PI - self.phi).max(1e-12);
+            let hmax = if self.phi >= closed_from
+                && self.phi + coarse <= closed_to
+                && !self.in_main_combustion(coarse)
+            {
+                coarse
+            } else {
+                h0
+            };
+            let h = hmax.min(left).min(3.0 * PI - self.phi).max(1e-12);
             if self.in_main_combustion(h) {
                 // half steps where the heat release rate is steep
                 self.step(0.5 * h, b, &c, &mut acc);
@@ -567,6 +596,13 @@ impl Cylinder {
         fl
     }
 
+    /// Largest crank-angle step at speed `omega`, rad (see `CylinderParams::max_step`).
+    pub fn step_at(&self, omega: f64) -> f64 {
+        let p = &self.params;
+        let s = (omega / p.step_reference_speed.max(1e-3)).clamp(0.5, 1.0);
+        (p.max_step * s).max(1e-4)
+    }
+
     /// The step (phi, phi + h] overlaps the start and first half of the diffusion burn.
     fn in_main_combustion(&self, h: f64) -> bool {
         let w = &self.rec.wiebe;
@@ -583,14 +619,19 @@ impl Cylinder {
         let t0 = self.y[T];
         let mut y0 = [0.0; NY];
         y0[..3].copy_from_slice(&self.y);
-        let (k1, hw, _) = self.rhs(phi0, &y0, c, None);
+        let kin0 = match self.kin_cache.0 {
+            Some((phi, k)) if phi.to_bits() == phi0.to_bits() => k,
+            _ => self.geom.at(phi0),
+        };
+        let (k1, hw, _) = self.rhs(phi0, &kin0, &y0, c, None);
         let mut y1 = y0;
         for i in 0..NY {
             y1[i] += h * k1[i];
         }
         y1[M] = y1[M].max(1e-6);
         y1[MB] = y1[MB].clamp(0.0, y1[M]);
-        let (k2, _, v1) = self.rhs(phi0 + h, &y1, c, Some(hw));
+        let kin1 = self.geom.at(phi0 + h);
+        let (k2, _, v1) = self.rhs(phi0 + h, &kin1, &y1, c, Some(hw));
         for i in 0..3 {
             self.y[i] += 0.5 * h * (k1[i] + k2[i]);
         }
@@ -604,6 +645,7 @@ impl Cylinder {
         }
         self.phi = phi0 + h;
         self.vol = v1;
+        self.kin_cache = KinCache(Some((self.phi, kin1)));
         // injection starts within this step: latch it with p, T interpolated to the start
         let soi_phi = TWO_PI + start_of_injection(&self.params, b.fuel_index);
         if !self.rec.injected && self.phi >= soi_phi {
@@ -783,5 +825,6 @@ impl Snapshot for Cylinder {
         self.first_partial.visit(s);
         self.last_step.visit(s);
         self.woschni_factor.visit(s);
+        self.kin_cache = KinCache(None);
     }
 }

@@ -117,8 +117,19 @@ pub struct CylinderParams {
     pub motored_exponent: f64,
 
     // --- integration ---
-    /// Largest crank-angle step, rad (the convergence study sets it; see tests).
+    /// Largest crank-angle step, rad, at and above `step_reference_speed`; below it the step
+    /// shrinks in proportion to the speed, down to half (at low speed the ports and valve pass
+    /// more gas per degree: at 30 rpm a fixed 1 deg step is 0.4 % off in p_max). 1 deg from
+    /// the convergence study (tests/engine_cylinders.rs): halving it moves p_max by < 0.15 %
+    /// at the Table 2 loads; 1.5 deg keeps p_max but moves the bank's gas exchange flows enough
+    /// to shift the closed-coupled scavenge pressure by ~2 %.
     pub max_step: f64,
+    /// Step factor while valve and ports are closed (compression, combustion, expansion),
+    /// where no gas exchange needs the fine step: 1.5 (halving both steps still moves p_max by
+    /// < 0.2 %, see the study).
+    pub closed_step_factor: f64,
+    /// Speed at and above which the step is `max_step`, rad/s (MCR, 105 rpm).
+    pub step_reference_speed: f64,
 }
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
@@ -161,6 +172,8 @@ impl Default for CylinderParams {
             wall_temperature: 622.0,
             motored_exponent: 1.36,
             max_step: 1.0 * DEG,
+            closed_step_factor: 1.5,
+            step_reference_speed: 105.0 * std::f64::consts::PI / 30.0,
         }
     }
 }
@@ -209,5 +222,7 @@ impl Snapshot for CylinderParams {
         self.wall_temperature.visit(s);
         self.motored_exponent.visit(s);
         self.max_step.visit(s);
+        self.step_reference_speed.visit(s);
+        self.closed_step_factor.visit(s);
     }
 }
