@@ -388,7 +388,8 @@ impl Engine {
                     gov_ti,
                     x.gov_integral,
                     setpoint,
-                    omega,
+                    // closed cylinder coupling: the mean over a firing interval
+                    self.cyl.governor_speed(omega),
                     fuel_index,
                     p_im,
                     t_im,

@@ -14,31 +14,37 @@
 //! - [`CylinderModel::CrankAngle`] with [`CylinderCoupling::Closed`]: the cylinders drive the
 //!   engine. Scheme per MVEM sub-step h (50 ms):
 //!   1. the rack comes from the governor at the sub-step's start; it reads the moving mean of
-//!      the speed over the last firing interval (12 shaft steps of ~5 deg), as a governor
+//!      the speed over the last firing interval (60 deg of crank angle), as a governor
 //!      filters its pick-up: fed the instantaneous speed it would put the 6th-order ripple
 //!      into the rack, in phase with the injections (rack swinging +-0.1 at the default gain,
 //!      cylinders fuelled unevenly). A sample-and-hold mean per firing interval was tried and
 //!      rejected: its delay (up to ~0.15 s at part load) destabilises the PI loop at the
 //!      default gain (crossover ~15 1/s); the moving mean delays by half an interval;
-//!   2. the bank and the shaft advance together in shaft steps of 5 deg (12 per firing
+//!   2. the bank and the shaft advance together in shaft steps of 7.5 deg (8 per firing
 //!      interval; the bank splits each into its own steps of at most
-//!      `CylinderParams::max_step`, 1.5 deg at MCR): shaft J dω/dt = Σ F_T R (mean over the 5 deg) -
+//!      `CylinderParams::max_step`, 1 deg at MCR): shaft J dω/dt = Σ F_T R (mean over the 7.5 deg) -
 //!      T_f - T_load (explicit Euler per shaft step), receivers frozen. The speed ripple is
 //!      real;
-//!   3. the bank's mean flows over the sub-step (scavenge air out of the scavenge receiver,
-//!      exhaust mass and enthalpy into the exhaust receiver) replace MVEM (1) and (6) in an
-//!      RK4 sub-step of the air path (turbocharger, receivers, governor integral) with the shaft
-//!      held; the bank's mean torque replaces (5) in the outputs.
+//!   3. the bank's flows, as moving means over the last firing interval (scavenge air out of
+//!      the scavenge receiver, exhaust mass and enthalpy into the exhaust receiver), replace
+//!      MVEM (1) and (6) in an RK4 sub-step of the air path (turbocharger, receivers, governor
+//!      integral) with the shaft held; the bank's mean torque over the sub-step replaces (5) in
+//!      the outputs. The moving mean keeps the receivers mean-value states, as the MVEM's are:
+//!      fed the flows of each 50 ms sub-step (half a firing interval) the exhaust receiver
+//!      swung +-0.4 bar and the firing pulses aliased into a 0.2 Hz beat of the whole air path
+//!      (a 50 ms communication step then differed from a 10 ms one by 25 % of a load step's
+//!      boost rise). Mass is conserved: the mean only delays the flows by half an interval.
 //!
-//!   Error of the scheme: the receivers see the cylinders' flows one sub-step late (explicit
-//!   splitting, first order in h). The fastest air-path eigenvalue that the frozen flows touch is
-//!   the scavenge receiver emptying through the cylinders, ~9 1/s at MCR (dm/dp_im ~ 5e-4
-//!   kg/(s Pa), kRT/V ~ 1.8e4), so |lambda h| ~ 0.45: stable, and a first-order error of a few
-//!   per cent of a transient's receiver pressure change, none in steady state (the frozen
-//!   flows are then the cycle means). A finer coupling would cost an RK4 evaluation per crank
-//!   step for nothing in steady state; the shaft, which carries the ripple, is the one state
-//!   resolved in crank angle. Friction and propeller torque are evaluated at the instantaneous
-//!   speed.
+//!   Error of the scheme: over a sub-step the cylinders see the receivers frozen at its start
+//!   and the receivers see the cylinders' mean flows as constant (explicit splitting, first
+//!   order in h). The fastest air-path eigenvalue the frozen flows touch is the scavenge
+//!   receiver emptying through the cylinders, ~9 1/s at MCR (dm/dp_im ~ 5e-4 kg/(s Pa),
+//!   kRT/V ~ 1.8e4), so |lambda h| ~ 0.45 at h = 50 ms: stable, and in steady state no error
+//!   (the frozen flows are the cycle means). Measured against 10 ms communication steps (5x
+//!   finer splitting) on a 83.3 -> 95.5 rpm step, test `closed_coupling_splitting_error`.
+//!   A finer coupling would cost an RK4 evaluation per crank step; the shaft, which carries
+//!   the ripple, is the one state resolved in crank angle. Friction and propeller torque are
+//!   evaluated at the instantaneous speed.
 //!
 //! `Surrogate` is accepted as a value but rejected by `EngineParams::validate` until the
 //! neural network lands; an engine built with it anyway runs as `MeanValue`.
@@ -139,7 +145,7 @@ impl Snapshot for CylinderCoupling {
 }
 
 /// Mean flows of the bank over the last sub-step, fed to the MVEM derivatives in closed mode.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct BankMeans {
     /// The air path takes its cylinder flows from here (closed mode, after the first step).
     pub active: bool,
@@ -150,12 +156,69 @@ pub(crate) struct BankMeans {
     /// Net exhaust gas out of the cylinders, kg/s, and its sensible enthalpy (ref. 298.15 K), W.
     pub exh_flow: f64,
     pub exh_enthalpy: f64,
-    /// The governor's speed measurement, rad/s: the moving mean over the last
-    /// `SPEED_RING` shaft steps (about one firing interval).
+    /// The governor's speed measurement, rad/s: the moving mean over the last firing
+    /// interval.
     pub omega_mean: f64,
-    /// Speeds of the last `SPEED_RING` shaft steps, and where the next one goes.
-    pub ring: [f64; SPEED_RING],
+    /// The last `RING` shaft steps, newest at `ring_pos - 1`: scavenge mass in, exhaust mass
+    /// out, exhaust enthalpy out, time, crank angle and mean speed of each (kg, kg, J, s, rad,
+    /// rad/s). Flows and speed are their means over the last firing interval (60 deg).
+    pub ring: [[f64; 6]; RING],
     pub ring_pos: u64,
+}
+
+impl Default for BankMeans {
+    fn default() -> Self {
+        BankMeans {
+            active: false,
+            torque: 0.0,
+            scav_flow: 0.0,
+            exh_flow: 0.0,
+            exh_enthalpy: 0.0,
+            omega_mean: 0.0,
+            ring: [[0.0; 6]; RING],
+            ring_pos: 0,
+        }
+    }
+}
+
+impl BankMeans {
+    /// The ring filled with the present means (after a warm-up, or at the first closed step).
+    fn filled(mut self, omega: f64) -> BankMeans {
+        let omega = omega.max(0.1);
+        let dt = SHAFT_STEP / omega;
+        self.omega_mean = omega;
+        self.ring_pos = 0;
+        self.ring = [[
+            self.scav_flow * dt,
+            self.exh_flow * dt,
+            self.exh_enthalpy * dt,
+            dt,
+            SHAFT_STEP,
+            omega,
+        ]; RING];
+        self
+    }
+
+    /// Means over the newest entries that span one firing interval (the oldest one counted
+    /// in part): (scavenge flow, exhaust flow, exhaust enthalpy flow, speed).
+    fn window_means(&self) -> (f64, f64, f64, f64) {
+        let mut tot = [0.0; 4];
+        let (mut time, mut angle) = (0.0, 0.0);
+        for k in 1..=RING {
+            let e = &self.ring[(self.ring_pos as usize + RING - k) % RING];
+            let w = ((FIRING_INTERVAL - angle) / e[4].max(1e-12)).clamp(0.0, 1.0);
+            for (t, v) in tot.iter_mut().zip([e[0], e[1], e[2], e[5] * e[3]]) {
+                *t += w * v;
+            }
+            time += w * e[3];
+            angle += e[4];
+            if angle >= FIRING_INTERVAL {
+                break;
+            }
+        }
+        let time = time.max(1e-12);
+        (tot[0] / time, tot[1] / time, tot[2] / time, tot[3] / time)
+    }
 }
 
 impl Snapshot for BankMeans {
@@ -173,10 +236,13 @@ impl Snapshot for BankMeans {
 
 /// Reference temperature of the cylinder model's sensible enthalpies, K.
 const H_REF_T: f64 = 298.15;
-/// Crank angle of one shaft step in closed coupling, rad (5 deg).
-const SHAFT_STEP: f64 = 5.0 * PI / 180.0;
-/// Shaft steps in the governor's moving mean: 12 x 5 deg, about one firing interval (60 deg).
-pub(crate) const SPEED_RING: usize = 12;
+/// Crank angle of one shaft step in closed coupling, rad (7.5 deg: 8 per firing interval, the cost of the shaft loop against the ripple's resolution).
+const SHAFT_STEP: f64 = 7.5 * PI / 180.0;
+/// Firing interval of the six-cylinder two-stroke, rad (60 deg).
+const FIRING_INTERVAL: f64 = PI / 3.0;
+/// Entries of the moving-mean ring: one firing interval even at very short communication
+/// steps (an entry per sub-step of at least 2 deg: 2 ms at 105 rpm is 1.26 deg, so 64).
+pub(crate) const RING: usize = 64;
 /// Revolutions run at a frozen boundary to warm the bank after a settle (cyclic convergence of
 /// p_max to < 1e-4 takes 4-6 cycles; see tests/engine_cylinders.rs).
 const WARM_REVOLUTIONS: usize = 10;
@@ -228,6 +294,16 @@ impl EngineCylinders {
             0.0
         };
         Some((m.exh_flow, h_in))
+    }
+
+    /// The speed the governor reads: in closed coupling the moving mean over the last firing
+    /// interval, else the shaft speed `omega`.
+    pub(crate) fn governor_speed(&self, omega: f64) -> f64 {
+        if self.means.active {
+            self.means.omega_mean
+        } else {
+            omega
+        }
     }
 
     /// Tangential force F_T (28) of cylinder `i` (0-based) now, N.
@@ -326,30 +402,33 @@ impl Engine {
 
     fn closed_sub_step(&mut self, h: f64) {
         let x0 = *self.state();
-        // the governor reads the mean speed of the last sub-step
-        let mut xg = x0;
-        if self.cyl.means.active {
-            xg.omega = self.cyl.means.omega_mean;
-        }
-        let (_, a) = self.derivatives(&xg, RackMode::Normal);
+        let (_, a) = self.derivatives(&x0, RackMode::Normal);
         let mut b = self.boundary_now(&x0, a.rack, a.cyl.fuel_per_cycle);
         let load_ext = a.load
             - if self.params.propeller_law_load {
-                propeller::torque(xg.omega)
+                propeller::torque(x0.omega)
             } else {
                 0.0
             };
-        // shaft steps of 5 deg (12 per firing interval) resolve the 6th-order ripple; the bank
+        // shaft steps of 7.5 deg (8 per firing interval) resolve the 6th-order ripple; the bank
         // splits each into its own crank-angle steps (<= max_step)
         let n = ((x0.omega * h / SHAFT_STEP).ceil() as usize).clamp(1, 100_000);
         let dt = h / n as f64;
         let mut omega = x0.omega;
         let mut sum = BankFlows::default();
-        let (mut ring, mut pos) = if self.cyl.means.active {
-            (self.cyl.means.ring, self.cyl.means.ring_pos)
-        } else {
-            ([x0.omega; SPEED_RING], 0)
-        };
+        if !self.cyl.means.active {
+            // first closed step without a warm-up: start the rings from the mean value model
+            let m = BankMeans {
+                scav_flow: a.cyl.air_flow,
+                exh_flow: a.m_out,
+                exh_enthalpy: a.m_out
+                    * crate::gas::exhaust(a.cyl.exhaust_temperature, a.cyl.exhaust_phi).cp
+                    * (a.cyl.exhaust_temperature - H_REF_T),
+                ..BankMeans::default()
+            };
+            self.cyl.means = m.filled(x0.omega);
+        }
+        let mut means = self.cyl.means;
         for _ in 0..n {
             b.speed = omega;
             let f = self.cyl.bank.advance_time(dt, &b);
@@ -361,32 +440,35 @@ impl Engine {
                 };
             let acc = shaft::acceleration(omega, f.torque, friction::torque(omega), load);
             let omega1 = (omega + dt * acc).clamp(0.0, SHAFT_SPEED_MAX);
-            ring[(pos as usize) % SPEED_RING] = 0.5 * (omega + omega1);
-            pos = (pos + 1) % SPEED_RING as u64;
+            let slot = (means.ring_pos as usize) % RING;
+            means.ring[slot] = [
+                f.scav_mass_in,
+                f.exh_mass_out,
+                f.exh_enthalpy_out,
+                dt,
+                f.dphi,
+                0.5 * (omega + omega1),
+            ];
+            means.ring_pos = (means.ring_pos + 1) % RING as u64;
             omega = omega1;
             sum.torque += f.torque * dt;
-            sum.scav_mass_in += f.scav_mass_in;
-            sum.exh_mass_out += f.exh_mass_out;
-            sum.exh_enthalpy_out += f.exh_enthalpy_out;
         }
-        let omega_mean = ring.iter().sum::<f64>() / SPEED_RING as f64;
+        let (scav_flow, exh_flow, exh_enthalpy, omega_mean) = means.window_means();
         self.cyl.means = BankMeans {
             active: true,
             torque: sum.torque / h,
-            scav_flow: sum.scav_mass_in / h,
-            exh_flow: sum.exh_mass_out / h,
-            exh_enthalpy: sum.exh_enthalpy_out / h,
+            scav_flow,
+            exh_flow,
+            exh_enthalpy,
             omega_mean,
-            ring,
-            ring_pos: pos,
+            ..means
         };
-        // air path and governor over the sub-step with the shaft held at its mean speed
-        self.state_mut().omega = omega_mean;
-        self.sub_step(h, RackMode::Normal);
+        // air path and governor over the sub-step with the shaft held
         let theta = self.cyl.bank.crank_angle();
         let x = self.state_mut();
         x.omega = omega;
         x.theta = theta;
+        self.sub_step(h, RackMode::Normal);
     }
 
     /// After a settle: restart the bank at the settled state and run it at that frozen
@@ -425,10 +507,9 @@ impl Engine {
                 scav_flow: rev.scav_mass_in / period,
                 exh_flow: rev.exh_mass_out / period,
                 exh_enthalpy: rev.exh_enthalpy_out / period,
-                omega_mean: x.omega,
-                ring: [x.omega; SPEED_RING],
-                ring_pos: 0,
-            };
+                ..BankMeans::default()
+            }
+            .filled(x.omega);
         }
         self.refresh_outputs();
     }

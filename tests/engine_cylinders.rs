@@ -165,8 +165,8 @@ fn open_and_closed_coupling_agree_in_steady_state() {
             );
         }
         for (name, a, b) in rows {
-            // 2 % at MCR, and at 50 % load for the brake power. At 50 % load the closed
-            // engine settles ~8.5 % higher in scavenge pressure and ~5 % in p_max: the bank's
+            // 2 % at MCR, and at 50 % load for brake power and speed. At 50 % load the closed
+            // engine settles ~11 % higher in scavenge pressure and ~8 % in p_max: the bank's
             // ports and valve pass ~25 % more air than MVEM (1) there (their flow follows the
             // scavenging pressure drop p_scav - p_exh, which the mean value model's eta_v
             // ignores), so more gas reaches the fixed turbine nozzle and the turbocharger runs
@@ -175,8 +175,8 @@ fn open_and_closed_coupling_agree_in_steady_state() {
             // the coupling against regressions, not the physics.
             let tol = match (rpm > 100.0, name) {
                 (true, _) | (false, "brake power kW") | (false, "speed rpm") => 0.02,
-                (false, "p_scav bar") => 0.10,
-                _ => 0.07,
+                (false, "p_scav bar") => 0.13,
+                _ => 0.10,
             };
             assert!((b / a - 1.0).abs() < tol, "{name}: open {a}, closed {b}");
         }
@@ -261,4 +261,86 @@ fn state_restore_is_bit_for_bit_in_closed_coupling() {
         a.outputs().shaft_speed.to_bits(),
         b.outputs().shaft_speed.to_bits()
     );
+}
+
+#[test]
+fn cost_per_simulated_second_in_each_mode() {
+    let mut rates = Vec::new();
+    for (name, model, coupling) in [
+        (
+            "meanValue",
+            CylinderModel::MeanValue,
+            CylinderCoupling::Open,
+        ),
+        ("open", CylinderModel::CrankAngle, CylinderCoupling::Open),
+        (
+            "closed",
+            CylinderModel::CrankAngle,
+            CylinderCoupling::Closed,
+        ),
+    ] {
+        let mut e = Engine::new(EngineParams {
+            cylinder_model: model,
+            cylinder_coupling: coupling,
+            ..EngineParams::default()
+        });
+        e.inputs.fuel_index = 1.1;
+        let t0 = std::time::Instant::now();
+        e.step(30.0);
+        let wall = t0.elapsed().as_secs_f64();
+        println!(
+            "{name:9}: {:.3} ms per simulated s at MCR ({:.0} x real time; rough, one run)",
+            wall / 30.0 * 1e3,
+            30.0 / wall
+        );
+        assert!(e.outputs().shaft_speed.is_finite());
+        rates.push(30.0 / wall);
+    }
+    // Loose bounds for loaded shared machines (an unloaded core gives ~1000 x with the
+    // crank-angle cylinders): they catch a per-step allocation or an accidental fine loop.
+    assert!(rates[0] > 2000.0, "{rates:?}");
+    assert!(rates[1] > 150.0 && rates[2] > 150.0, "{rates:?}");
+}
+
+#[test]
+fn closed_coupling_splitting_error() {
+    // 83.3 -> 95.5 rpm setpoint step, closed coupling, communication step 50 ms (one MVEM
+    // sub-step per bank advance) against 10 ms (five): the splitting error of the coupling.
+    let run = |dt: f64| {
+        let mut e = engine(83.3, CylinderCoupling::Closed);
+        e.inputs.fuel_index = 1.1;
+        e.inputs.speed_setpoint = 95.5 * RPM;
+        let mut trace = Vec::new();
+        let every = (0.5 / dt).round() as usize;
+        for k in 1..=(30.0 / dt).round() as usize {
+            e.step(dt);
+            if k % every == 0 {
+                let o = e.outputs();
+                trace.push((o.scavenge_pressure, o.turbocharger_speed));
+            }
+        }
+        trace
+    };
+    let (a, b) = (run(0.05), run(0.01));
+    let dp = a
+        .iter()
+        .zip(&b)
+        .map(|(x, y)| (x.0 - y.0).abs())
+        .fold(0.0, f64::max);
+    let dn = a
+        .iter()
+        .zip(&b)
+        .map(|(x, y)| (x.1 - y.1).abs())
+        .fold(0.0, f64::max);
+    let rise = b.last().unwrap().0 - b[0].0;
+
+    println!(
+        "closed coupling, 50 ms vs 10 ms steps: worst scavenge pressure difference {:.1} mbar \
+         ({:.1} % of the {:.0} mbar rise), TC speed {:.0} rpm",
+        dp / 100.0,
+        dp / rise.abs() * 100.0,
+        rise / 100.0,
+        dn * 30.0 / PI
+    );
+    assert!(dp < 0.05 * rise.abs(), "{dp} Pa");
 }

@@ -33,12 +33,16 @@
 //! - Uniflow scavenging: the valve outflow carries more old charge than the mean (a purity
 //!   shape 1 - (1 - z)^n) and is hotter than the mean, as the fresh air stays near the scavenge
 //!   temperature; the mixing limit is n = 1.
-//! - Heun (explicit RK2) in crank angle, 1 deg by default, half steps through the start and
+//! - Heun (explicit RK2) in crank angle, 1 deg by default (halving towards low speed, 1.5 deg
+//!   while valve and ports are closed outside the main burn), half steps through the start and
 //!   first half of the diffusion burn; flow laws are linear within 3 % of pressure equality so
 //!   the explicit scheme does not ring when cylinder and receiver pressures meet.
-//! - Calibrated (tests/cylinder_targets.rs prints the figures): the compression ratio inside
-//!   the published range, the VIT timing points by p_max, and the part-load scavenge pressures
-//!   of [`representative_boundary`] by p_comp, all against the measured Table 2.
+//! - Calibrated against the mean value engine's own settled states on the propeller law
+//!   (83.3 / 95.5 / 105 rpm; tests/engine_cylinders.rs and tests/cylinder_targets.rs print
+//!   the figures): compression ratio and the valve drive's hydraulic lag by p_comp, the VIT
+//!   points by p_max (Table 2, measured), and Woschni scale, wall temperature, exhaust valve
+//!   opening and the diffusion burn by the mean value engine's indicated power (whose fuel
+//!   consumption is the S60MC's). [`representative_boundary`] stays for standalone runs.
 
 pub mod bank;
 pub mod boundary;
