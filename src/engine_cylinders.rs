@@ -28,8 +28,9 @@
 //!   3. the bank's flows, as moving means over the last firing interval (scavenge air out of
 //!      the scavenge receiver, exhaust mass and enthalpy into the exhaust receiver), replace
 //!      MVEM (1) and (6) in an RK4 sub-step of the air path (turbocharger, receivers, governor
-//!      integral) with the shaft held; the bank's mean torque over the sub-step replaces (5) in
-//!      the outputs. The moving mean keeps the receivers mean-value states, as the MVEM's are:
+//!      integral) with the shaft held; the bank's torque, as the same moving mean, replaces
+//!      (5) in the outputs (indicated and brake torque and power; the per-cylinder tangential
+//!      forces are instantaneous). The moving mean keeps the receivers mean-value states, as the MVEM's are:
 //!      fed the flows of each 50 ms sub-step (half a firing interval) the exhaust receiver
 //!      swung +-0.4 bar and the firing pulses aliased into a 0.2 Hz beat of the whole air path
 //!      (a 50 ms communication step then differed from a 10 ms one by 25 % of a load step's
@@ -149,7 +150,8 @@ impl Snapshot for CylinderCoupling {
 pub(crate) struct BankMeans {
     /// The air path takes its cylinder flows from here (closed mode, after the first step).
     pub active: bool,
-    /// Mean indicated torque, N m.
+    /// Mean indicated torque over the last firing interval, N m (outputs only: the shaft
+    /// takes the instantaneous torque).
     pub torque: f64,
     /// Net scavenge air into the cylinders, kg/s.
     pub scav_flow: f64,
@@ -160,9 +162,10 @@ pub(crate) struct BankMeans {
     /// interval.
     pub omega_mean: f64,
     /// The last `RING` shaft steps, newest at `ring_pos - 1`: scavenge mass in, exhaust mass
-    /// out, exhaust enthalpy out, time, crank angle and mean speed of each (kg, kg, J, s, rad,
-    /// rad/s). Flows and speed are their means over the last firing interval (60 deg).
-    pub ring: [[f64; 6]; RING],
+    /// out, exhaust enthalpy out, time, crank angle, mean speed and mean torque of each (kg,
+    /// kg, J, s, rad, rad/s, N m). Flows, speed and torque are their means over the last
+    /// firing interval (60 deg).
+    pub ring: [[f64; 7]; RING],
     pub ring_pos: u64,
 }
 
@@ -175,7 +178,7 @@ impl Default for BankMeans {
             exh_flow: 0.0,
             exh_enthalpy: 0.0,
             omega_mean: 0.0,
-            ring: [[0.0; 6]; RING],
+            ring: [[0.0; 7]; RING],
             ring_pos: 0,
         }
     }
@@ -195,19 +198,23 @@ impl BankMeans {
             dt,
             SHAFT_STEP,
             omega,
+            self.torque,
         ]; RING];
         self
     }
 
     /// Means over the newest entries that span one firing interval (the oldest one counted
-    /// in part): (scavenge flow, exhaust flow, exhaust enthalpy flow, speed).
-    fn window_means(&self) -> (f64, f64, f64, f64) {
-        let mut tot = [0.0; 4];
+    /// in part): (scavenge flow, exhaust flow, exhaust enthalpy flow, speed, torque).
+    fn window_means(&self) -> (f64, f64, f64, f64, f64) {
+        let mut tot = [0.0; 5];
         let (mut time, mut angle) = (0.0, 0.0);
         for k in 1..=RING {
             let e = &self.ring[(self.ring_pos as usize + RING - k) % RING];
             let w = ((FIRING_INTERVAL - angle) / e[4].max(1e-12)).clamp(0.0, 1.0);
-            for (t, v) in tot.iter_mut().zip([e[0], e[1], e[2], e[5] * e[3]]) {
+            for (t, v) in tot
+                .iter_mut()
+                .zip([e[0], e[1], e[2], e[5] * e[3], e[6] * e[3]])
+            {
                 *t += w * v;
             }
             time += w * e[3];
@@ -217,7 +224,13 @@ impl BankMeans {
             }
         }
         let time = time.max(1e-12);
-        (tot[0] / time, tot[1] / time, tot[2] / time, tot[3] / time)
+        (
+            tot[0] / time,
+            tot[1] / time,
+            tot[2] / time,
+            tot[3] / time,
+            tot[4] / time,
+        )
     }
 }
 
@@ -243,8 +256,8 @@ const FIRING_INTERVAL: f64 = PI / 3.0;
 /// Entries of the moving-mean ring: one firing interval even at very short communication
 /// steps (an entry per sub-step of at least 2 deg: 2 ms at 105 rpm is 1.26 deg, so 64).
 pub(crate) const RING: usize = 64;
-/// Revolutions run at a frozen boundary to warm the bank after a settle (cyclic convergence of
-/// p_max to < 1e-4 takes 4-6 cycles; see tests/engine_cylinders.rs).
+/// Revolutions run at a frozen boundary to warm the bank after a settle: afterwards p_max and
+/// IMEP move by < 1e-3 over 5 s of running (test `warm_up_leaves_the_bank_in_its_periodic_state`).
 const WARM_REVOLUTIONS: usize = 10;
 
 /// The bank inside the engine and the coupling's state.
@@ -415,7 +428,6 @@ impl Engine {
         let n = ((x0.omega * h / SHAFT_STEP).ceil() as usize).clamp(1, 100_000);
         let dt = h / n as f64;
         let mut omega = x0.omega;
-        let mut sum = BankFlows::default();
         if !self.cyl.means.active {
             // first closed step without a warm-up: start the rings from the mean value model
             let m = BankMeans {
@@ -448,15 +460,15 @@ impl Engine {
                 dt,
                 f.dphi,
                 0.5 * (omega + omega1),
+                f.torque,
             ];
             means.ring_pos = (means.ring_pos + 1) % RING as u64;
             omega = omega1;
-            sum.torque += f.torque * dt;
         }
-        let (scav_flow, exh_flow, exh_enthalpy, omega_mean) = means.window_means();
+        let (scav_flow, exh_flow, exh_enthalpy, omega_mean, torque) = means.window_means();
         self.cyl.means = BankMeans {
             active: true,
-            torque: sum.torque / h,
+            torque,
             scav_flow,
             exh_flow,
             exh_enthalpy,

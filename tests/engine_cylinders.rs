@@ -344,3 +344,47 @@ fn closed_coupling_splitting_error() {
     );
     assert!(dp < 0.05 * rise.abs(), "{dp} Pa");
 }
+
+#[test]
+fn warm_up_leaves_the_bank_in_its_periodic_state() {
+    // Engine::new runs the bank at the settled boundary before the first step: the cycle
+    // figures must not drift once the engine runs.
+    for &(rpm, _, _) in &MEASURED {
+        let mut e = engine(rpm, CylinderCoupling::Open);
+        let p0 = e.cylinder_mean(Q::PeakPressure);
+        let i0 = e.cylinder_mean(Q::Imep);
+        e.step(5.0);
+        let (p1, i1) = (e.cylinder_mean(Q::PeakPressure), e.cylinder_mean(Q::Imep));
+        println!(
+            "{rpm} rpm: p_max {:.4} -> {:.4} MPa, IMEP {:.3} -> {:.3} bar after 5 s",
+            p0 / 1e6,
+            p1 / 1e6,
+            i0 / 1e5,
+            i1 / 1e5
+        );
+        assert!((p1 / p0 - 1.0).abs() < 1e-3 && (i1 / i0 - 1.0).abs() < 2e-3);
+    }
+}
+
+#[test]
+fn closed_coupling_outputs_are_cycle_means() {
+    // brake power in closed coupling is the moving mean over a firing interval: at 2 ms
+    // communication steps it stays within a few per cent of its average
+    let mut e = engine(105.0, CylinderCoupling::Closed);
+    e.inputs.fuel_index = 1.1;
+    e.step(10.0);
+    let (mut lo, mut hi, mut mean) = (f64::INFINITY, f64::NEG_INFINITY, 0.0);
+    for _ in 0..500 {
+        e.step(0.002);
+        let p = e.outputs().brake_power;
+        lo = lo.min(p);
+        hi = hi.max(p);
+        mean += p / 500.0;
+    }
+    println!(
+        "closed, 2 ms steps over 1 s: brake power {:.0} kW, band {:.1} % of it",
+        mean / 1e3,
+        (hi - lo) / mean * 100.0
+    );
+    assert!((hi - lo) / mean < 0.05);
+}
