@@ -257,7 +257,7 @@ const FIRING_INTERVAL: f64 = PI / 3.0;
 /// steps (an entry per sub-step of at least 2 deg: 2 ms at 105 rpm is 1.26 deg, so 64).
 pub(crate) const RING: usize = 64;
 /// Revolutions run at a frozen boundary to warm the bank after a settle: afterwards p_max and
-/// IMEP move by < 1e-3 over 5 s of running (test `warm_up_leaves_the_bank_in_its_periodic_state`).
+/// IMEP move by < 2e-3 over 5 s of running (test `warm_up_leaves_the_bank_in_its_periodic_state`).
 const WARM_REVOLUTIONS: usize = 10;
 
 /// The bank inside the engine and the coupling's state.
@@ -495,8 +495,9 @@ impl Engine {
         let (_, a) = self.derivatives(&x, RackMode::Normal);
         let b = self.boundary_now(&x, a.rack, a.cyl.fuel_per_cycle);
         self.cyl.bank.reset(&b, x.theta);
-        let step = self.cyl.bank.cylinder(0).params.max_step.max(1e-3);
-        let n = (2.0 * PI / step).ceil() as usize;
+        // advances of 30 deg, as the engine's sub-steps make them (the bank picks its own
+        // steps inside each; advances of a single step would never take the longer ones)
+        let n = 12;
         let h = 2.0 * PI / n as f64;
         let mut rev = BankFlows::default();
         for r in 0..WARM_REVOLUTIONS {

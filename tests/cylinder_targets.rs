@@ -64,8 +64,7 @@ fn table2_pmax_and_pcomp_within_2_percent() {
         let e2 = (c.p_comp / pcomp_meas - 1.0).abs();
         worst = worst.max(e1).max(e2);
         assert!(e1 < 0.02, "p_max {:.3} MPa at load {load}", c.p_max / 1e6);
-        // 2 % at MCR, 2.2 % at part load: see tests/engine_cylinders.rs
-        let tol = if load > 0.9 { 0.02 } else { 0.022 };
+        let tol = 0.02;
         assert!(e2 < tol, "p_comp {:.3} MPa at load {load}", c.p_comp / 1e6);
     }
     println!("worst deviation from Table 2: {:.2} %", worst * 100.0);

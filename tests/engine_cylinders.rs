@@ -64,10 +64,10 @@ fn table2_through_the_engine() {
             assert!(d.abs() < 2e-3, "cylinder {i} p_max off the mean by {d:e}");
         }
         assert!(e1.abs() < 0.02, "p_max {:.3} MPa at {rpm} rpm", p_max / 1e6);
-        // p_comp: 2 % at MCR; 2.2 % at part load, where the mean value engine's receiver
-        // pressures (scavenge pressure ratio 50/75 % against the measured p_comp ratio) leave
-        // a 4 % spread between 50 and 75 % that no constant of the cylinder closes
-        let tol = if rpm > 100.0 { 0.02 } else { 0.022 };
+        // p_comp: the margin at 75 % is small (~0.05 %): the mean value engine's part-load
+        // receiver pressures against the measured p_comp ratios leave a ~3.7 % spread between
+        // 50 and 75 % load that the cylinder's constants only just close
+        let tol = 0.02;
         assert!(
             e2.abs() < tol,
             "p_comp {:.3} MPa at {rpm} rpm",
@@ -362,7 +362,10 @@ fn warm_up_leaves_the_bank_in_its_periodic_state() {
             i0 / 1e5,
             i1 / 1e5
         );
-        assert!((p1 / p0 - 1.0).abs() < 1e-3 && (i1 / i0 - 1.0).abs() < 2e-3);
+        // 2e-3: where the crank-angle steps fall against the start of combustion moves p_max
+        // by ~0.1 % (the size of the step study's halving change); a bank far from its
+        // periodic state would be off by per cents
+        assert!((p1 / p0 - 1.0).abs() < 2e-3 && (i1 / i0 - 1.0).abs() < 2e-3);
     }
 }
 

@@ -25,8 +25,9 @@ pub struct CylinderParams {
     pub reciprocating_mass: f64,
 
     // --- scavenge ports ---
-    /// Height of the scavenge ports, m: 0.088 of the stroke, so that they open at about 135 deg
-    /// ATDC (45 deg before BDC), as uniflow MC engines do (port height ~0.08-0.1 S).
+    /// Height of the scavenge ports, m: 0.0915 of the stroke, so that they open at about 133 deg
+    /// ATDC (47 deg before BDC), as uniflow MC engines do (port height ~0.08-0.1 S); the value
+    /// within that band is a calibration with the valve constants (trapped state, p_comp).
     pub port_height: f64,
     /// Share of the liner circumference that is open port (the rest are bars between ports).
     pub port_width_share: f64,
@@ -35,7 +36,7 @@ pub struct CylinderParams {
 
     // --- exhaust valve (one central valve, hydraulically driven from the camshaft) ---
     /// Exhaust valve opening at `valve_timing_speed`, start of lift, rad ATDC. MC engines open
-    /// at about 105-125 deg ATDC; 120.7 deg is set, together with the Wiebe law, the wall heat
+    /// at about 105-125 deg ATDC; 119.2 deg is set, together with the Wiebe law, the wall heat
     /// and the VIT points, so that the bank's indicated power matches the mean value engine's
     /// (whose fuel consumption is the S60MC's) at 50/75/100 % load: a later opening keeps
     /// more expansion work (calibration, tests/engine_cylinders.rs).
@@ -43,7 +44,7 @@ pub struct CylinderParams {
     /// Exhaust valve closing at `valve_timing_speed`, end of lift, rad ATDC (MC: ~250-270 deg
     /// ATDC).
     pub evc: f64,
-    /// Crank angle from start of lift to full lift, rad.
+    /// Crank angle from start of lift to full lift, rad (33 deg: calibration, with EVO).
     pub valve_open_ramp: f64,
     /// Crank angle from the start of closing to seating, rad.
     pub valve_close_ramp: f64,
@@ -51,14 +52,15 @@ pub struct CylinderParams {
     /// column and closes on an air spring, so the valve events lag the cam by a roughly fixed
     /// time; in crank angle they come `valve_lag (omega - valve_timing_speed)` later than
     /// `evo`/`evc` (which hold at `valve_timing_speed`): at part load the valve closes earlier
-    /// in crank angle (1.3 deg at 83 rpm with 16 ms). 16 ms is a calibration on the part-load
-    /// p_comp of Table 2 (the order of a hydraulic push-rod's delay; not a measured figure).
+    /// in crank angle (0.9 deg at 83 rpm with 11.5 ms). 11.5 ms is a calibration on the
+    /// part-load p_comp of Table 2 (the order of a hydraulic push-rod's delay; not a measured
+    /// figure).
     pub valve_lag: f64,
     /// Speed at which `evo` and `evc` hold, rad/s (MCR, 105 rpm).
     pub valve_timing_speed: f64,
-    /// Valve seat diameter, m: 0.5 of the bore, the upper end of the ~0.45-0.5 D of uniflow MC
-    /// engines; set with the later valve opening so that the scavenge air through the engine at
-    /// MCR is within a few per cent of the mean value engine's (~29 kg/s, ~8.6 kg/kWh).
+    /// Valve seat diameter, m: 0.475 of the bore, inside the ~0.45-0.5 D of uniflow MC
+    /// engines; set with the valve timing and the port height so that the scavenge air through
+    /// the engine at MCR is within 3 % of the mean value engine's (~29 kg/s, ~8.6 kg/kWh).
     pub valve_diameter: f64,
     /// Maximum lift, m (L/d about 0.3).
     pub valve_max_lift: f64,
@@ -80,17 +82,18 @@ pub struct CylinderParams {
     pub wiebe_tau: f64,
     /// Premixed shape factor m1.
     pub wiebe_m1: f64,
-    /// Diffusion burn duration phi_zd at MCR fuel, rad (34.5 deg: calibration with the VIT
+    /// Diffusion burn duration phi_zd at MCR fuel, rad (33.5 deg: calibration with the VIT
     /// points on p_max and the indicated power).
     pub wiebe_phi_zd: f64,
-    /// Diffusion shape factor m2.
+    /// Diffusion shape factor m2 (0.61: calibration, with phi_zd).
     pub wiebe_m2: f64,
     /// Diffusion share Q_d (large two-strokes burn mostly in diffusion).
     pub wiebe_qd: f64,
     /// Fuel per cycle that phi_zd refers to, kg (MCR: 12 240 kW, 171 g/kWh, 10.5 cycles/s).
     pub fuel_ref: f64,
     /// Exponent of the diffusion duration on fuel per cycle: injection lasts longer with more
-    /// fuel, phi_zd = phi_zd_ref (m_f / m_f_ref)^e.
+    /// fuel, phi_zd = phi_zd_ref (m_f / m_f_ref)^e (0.42: calibration on the part-load
+    /// indicated power; 0.5 would be a fixed injection rate through a fixed nozzle).
     pub phi_zd_fuel_exponent: f64,
     /// Cetane number for the Hardenberg-Hase ignition delay (HFO: about 35-40).
     pub cetane_number: f64,
@@ -109,7 +112,7 @@ pub struct CylinderParams {
     /// With it the walls take 3-4 % of the heat released.
     pub woschni_scale: f64,
     /// Mean wall temperature of cover, piston crown and liner, K: cover and crown run at
-    /// ~550-700 K, the liner top at ~450-500 K; 622 K (area-weighted towards the hot crown and
+    /// ~550-700 K, the liner top at ~450-500 K; 644 K (area-weighted towards the hot crown and
     /// cover near TDC, where most heat flows) is set by the calibration with the other
     /// heat-transfer and timing constants.
     pub wall_temperature: f64,
@@ -142,16 +145,16 @@ impl Default for CylinderParams {
             conrod: 2.460,
             compression_ratio: 18.51,
             reciprocating_mass: 6000.0,
-            port_height: 0.088 * 2.292,
+            port_height: 0.0915 * 2.292,
             port_width_share: 0.65,
             port_cd: 0.70,
-            evo: 120.7 * DEG,
+            evo: 119.2 * DEG,
             evc: 265.0 * DEG,
-            valve_open_ramp: 30.0 * DEG,
+            valve_open_ramp: 33.0 * DEG,
             valve_close_ramp: 45.0 * DEG,
-            valve_lag: 0.016,
+            valve_lag: 0.0115,
             valve_timing_speed: 105.0 * std::f64::consts::PI / 30.0,
-            valve_diameter: 0.30,
+            valve_diameter: 0.285,
             valve_max_lift: 0.090,
             valve_cd: 0.65,
             scavenge_displacement: 3.0,
@@ -160,16 +163,16 @@ impl Default for CylinderParams {
             stoich_air_fuel: 14.3,
             wiebe_tau: 6.0 * DEG,
             wiebe_m1: 2.0,
-            wiebe_phi_zd: 34.5 * DEG,
-            wiebe_m2: 0.6,
+            wiebe_phi_zd: 33.5 * DEG,
+            wiebe_m2: 0.61,
             wiebe_qd: 0.85,
             fuel_ref: 12240e3 * 171.0 / 3.6e9 / (6.0 * 105.0 / 60.0),
-            phi_zd_fuel_exponent: 0.5,
+            phi_zd_fuel_exponent: 0.42,
             cetane_number: 38.0,
-            vit_soi: [-0.79 * DEG, -1.47 * DEG, -0.06 * DEG],
+            vit_soi: [-0.97 * DEG, -1.49 * DEG, 0.08 * DEG],
             vit_index: [0.63, 0.81, 1.0],
             woschni_scale: 0.5,
-            wall_temperature: 622.0,
+            wall_temperature: 644.0,
             motored_exponent: 1.36,
             max_step: 1.0 * DEG,
             closed_step_factor: 1.5,
