@@ -5,6 +5,7 @@
 //! The engine is settled at MCR on the propeller law, then stepped with the governor on through
 //! a setpoint step so that every part of the model is exercised.
 
+use marine_diesel::engine_cylinders::{CylinderCoupling, CylinderModel};
 use marine_diesel::{Engine, EngineParams};
 use std::f64::consts::PI;
 use std::hint::black_box;
@@ -15,11 +16,35 @@ struct Case {
     params: EngineParams,
 }
 
+fn case(name: &'static str, model: CylinderModel, coupling: CylinderCoupling) -> Case {
+    Case {
+        name,
+        params: EngineParams {
+            cylinder_model: model,
+            cylinder_coupling: coupling,
+            ..EngineParams::default()
+        },
+    }
+}
+
 fn cases() -> Vec<Case> {
-    vec![Case {
-        name: "mean value",
-        params: EngineParams::default(),
-    }]
+    use CylinderCoupling::*;
+    use CylinderModel::*;
+    vec![
+        case("mean value", MeanValue, Open),
+        case("surrogate", Surrogate, Open),
+        case("crank angle, open", CrankAngle, Open),
+        case("crank angle, closed", CrankAngle, Closed),
+    ]
+}
+
+/// The FMU's surrogate weights, as shipped.
+fn weights() -> Vec<u8> {
+    std::fs::read(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/build/resources/pressure.mdnn"
+    ))
+    .expect("build/resources/pressure.mdnn")
 }
 
 /// Wall seconds to simulate `sim_seconds` at communication step `h` (best of `repeats`).
@@ -27,6 +52,7 @@ fn time_run(params: &EngineParams, h: f64, sim_seconds: f64, repeats: usize) -> 
     let mut best = f64::INFINITY;
     for _ in 0..repeats {
         let mut e = Engine::new(params.clone());
+        e.load_surrogate(&weights()).expect("surrogate weights");
         let n = (sim_seconds / h).round() as usize;
         let start = Instant::now();
         for k in 0..n {

@@ -7,6 +7,7 @@
 //!   package-fmu --lib PATH --out PATH        explicit library and archive paths
 //!   package-fmu --variables-markdown         print the interface as the README's table
 
+use marine_diesel::fmi::instance::SURROGATE_FILE;
 use marine_diesel::fmi::model_description::model_description;
 use marine_diesel::fmi::osp::osp_model_description;
 use marine_diesel::fmi::variables::table;
@@ -19,6 +20,9 @@ const COMMITTED_MD: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
     "/modelDescription/modelDescription.xml"
 );
+/// The surrogate's weights as committed; `scripts/train-surrogate` rewrites them.
+const SURROGATE_WEIGHTS: &str =
+    concat!(env!("CARGO_MANIFEST_DIR"), "/build/resources/pressure.mdnn");
 const COMMITTED_OSP: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
     "/modelDescription/MarineDiesel_OspModelDescription.xml"
@@ -86,7 +90,10 @@ fn pack(lib: &Path, out: &Path) -> Result<(), String> {
     let file = std::fs::File::create(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-    let entries: [(String, Vec<u8>); 4] = [
+    let weights = std::fs::read(SURROGATE_WEIGHTS).map_err(|e| {
+        format!("{SURROGATE_WEIGHTS}: {e} (scripts/train-surrogate --out {SURROGATE_WEIGHTS})")
+    })?;
+    let entries: [(String, Vec<u8>); 5] = [
         (
             "modelDescription.xml".into(),
             model_description().into_bytes(),
@@ -96,6 +103,7 @@ fn pack(lib: &Path, out: &Path) -> Result<(), String> {
             "resources/README.txt".into(),
             resources_readme().into_bytes(),
         ),
+        (format!("resources/{SURROGATE_FILE}"), weights),
         (
             "documentation/index.html".into(),
             marine_diesel::fmi::docs::html().into_bytes(),
@@ -113,7 +121,8 @@ fn pack(lib: &Path, out: &Path) -> Result<(), String> {
 fn resources_readme() -> String {
     format!(
         "Resources of the {MODEL_IDENTIFIER} FMU (interface hash {:032x}).\n\
-         The cylinder-pressure surrogate weights will be stored here.\n",
+         {SURROGATE_FILE}: the cylinder-pressure surrogate's weights (MDNN format, written by\n\
+         scripts/train-surrogate from the crank-angle cylinder model).\n",
         guid::interface_hash(MODEL_IDENTIFIER, table())
     )
 }

@@ -8,6 +8,8 @@ pub trait Slots {
     fn f64(&mut self, v: &mut f64);
     fn bool(&mut self, v: &mut bool);
     fn u64(&mut self, v: &mut u64);
+    /// A value just read is not one the field can hold (an unknown enum code): reading fails.
+    fn invalid(&mut self, _what: &'static str) {}
 }
 
 /// A struct whose complete state can be walked field by field.
@@ -114,6 +116,9 @@ impl Slots for Reader<'_> {
     }
     fn u64(&mut self, v: &mut u64) {
         *v = self.word();
+    }
+    fn invalid(&mut self, what: &'static str) {
+        self.error.get_or_insert(SnapshotError::BadValue(what));
     }
 }
 

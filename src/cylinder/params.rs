@@ -15,7 +15,9 @@ pub struct CylinderParams {
     /// 0.45-0.48; 2.460 m gives lambda = 0.466 for the 6S60MC (estimate, not a drawing value).
     pub conrod: f64,
     /// Geometric compression ratio (V_bdc / V_tdc). MC engines lie at about 17-20; the value is
-    /// set inside that range by the p_comp targets of Table 2 (calibration, see README).
+    /// set inside that range by the p_comp targets of Table 2 with the scavenge and exhaust
+    /// receiver states of the settled mean value engine as boundary (calibration,
+    /// tests/engine_cylinders.rs).
     pub compression_ratio: f64,
     /// Reciprocating mass m_j, kg: piston with rod (about 2.4 t), crosshead with guide shoes
     /// (about 2.0 t) and one third of the connecting rod (about 1.5 t): an estimate scaled from
@@ -23,8 +25,9 @@ pub struct CylinderParams {
     pub reciprocating_mass: f64,
 
     // --- scavenge ports ---
-    /// Height of the scavenge ports, m: 0.088 of the stroke, so that they open at about 135 deg
-    /// ATDC (45 deg before BDC), as uniflow MC engines do (port height ~0.08-0.1 S).
+    /// Height of the scavenge ports, m: 0.0915 of the stroke, so that they open at about 133 deg
+    /// ATDC (47 deg before BDC), as uniflow MC engines do (port height ~0.08-0.1 S); the value
+    /// within that band is a calibration with the valve constants (trapped state, p_comp).
     pub port_height: f64,
     /// Share of the liner circumference that is open port (the rest are bars between ports).
     pub port_width_share: f64,
@@ -32,17 +35,32 @@ pub struct CylinderParams {
     pub port_cd: f64,
 
     // --- exhaust valve (one central valve, hydraulically driven from the camshaft) ---
-    /// Exhaust valve opening, start of lift, rad ATDC (MC: ~105-115 deg ATDC).
+    /// Exhaust valve opening at `valve_timing_speed`, start of lift, rad ATDC. MC engines open
+    /// at about 105-125 deg ATDC; 119.2 deg is set, together with the Wiebe law, the wall heat
+    /// and the VIT points, so that the bank's indicated power matches the mean value engine's
+    /// (whose fuel consumption is the S60MC's) at 50/75/100 % load: a later opening keeps
+    /// more expansion work (calibration, tests/engine_cylinders.rs).
     pub evo: f64,
-    /// Exhaust valve closing, end of lift, rad ATDC (MC: ~250-270 deg ATDC).
+    /// Exhaust valve closing at `valve_timing_speed`, end of lift, rad ATDC (MC: ~250-270 deg
+    /// ATDC).
     pub evc: f64,
-    /// Crank angle from start of lift to full lift, rad.
+    /// Crank angle from start of lift to full lift, rad (33 deg: calibration, with EVO).
     pub valve_open_ramp: f64,
     /// Crank angle from the start of closing to seating, rad.
     pub valve_close_ramp: f64,
-    /// Valve seat diameter, m: 0.45 of the bore, inside the ~0.45-0.5 D of uniflow MC engines;
-    /// the value within that band is set so that the scavenge air through a cylinder at MCR
-    /// is about 26-27 kg/s for the engine (specific air consumption ~7.9 kg/kWh, MC-typical).
+    /// Hydraulic lag of the valve drive, s: the MC's valve follows its cam through an oil
+    /// column and closes on an air spring, so the valve events lag the cam by a roughly fixed
+    /// time; in crank angle they come `valve_lag (omega - valve_timing_speed)` later than
+    /// `evo`/`evc` (which hold at `valve_timing_speed`): at part load the valve closes earlier
+    /// in crank angle (0.9 deg at 83 rpm with 11.5 ms). 11.5 ms is a calibration on the
+    /// part-load p_comp of Table 2 (the order of a hydraulic push-rod's delay; not a measured
+    /// figure).
+    pub valve_lag: f64,
+    /// Speed at which `evo` and `evc` hold, rad/s (MCR, 105 rpm).
+    pub valve_timing_speed: f64,
+    /// Valve seat diameter, m: 0.475 of the bore, inside the ~0.45-0.5 D of uniflow MC
+    /// engines; set with the valve timing and the port height so that the scavenge air through
+    /// the engine at MCR is within 3 % of the mean value engine's (~29 kg/s, ~8.6 kg/kWh).
     pub valve_diameter: f64,
     /// Maximum lift, m (L/d about 0.3).
     pub valve_max_lift: f64,
@@ -64,37 +82,57 @@ pub struct CylinderParams {
     pub wiebe_tau: f64,
     /// Premixed shape factor m1.
     pub wiebe_m1: f64,
-    /// Diffusion burn duration phi_zd at MCR fuel, rad.
+    /// Diffusion burn duration phi_zd at MCR fuel, rad (33.5 deg: calibration with the VIT
+    /// points on p_max and the indicated power).
     pub wiebe_phi_zd: f64,
-    /// Diffusion shape factor m2.
+    /// Diffusion shape factor m2 (0.61: calibration, with phi_zd).
     pub wiebe_m2: f64,
     /// Diffusion share Q_d (large two-strokes burn mostly in diffusion).
     pub wiebe_qd: f64,
     /// Fuel per cycle that phi_zd refers to, kg (MCR: 12 240 kW, 171 g/kWh, 10.5 cycles/s).
     pub fuel_ref: f64,
     /// Exponent of the diffusion duration on fuel per cycle: injection lasts longer with more
-    /// fuel, phi_zd = phi_zd_ref (m_f / m_f_ref)^e.
+    /// fuel, phi_zd = phi_zd_ref (m_f / m_f_ref)^e (0.42: calibration on the part-load
+    /// indicated power; 0.5 would be a fixed injection rate through a fixed nozzle).
     pub phi_zd_fuel_exponent: f64,
     /// Cetane number for the Hardenberg-Hase ignition delay (HFO: about 35-40).
     pub cetane_number: f64,
     /// VIT: start of injection (rad, negative = before TDC) at the fuel index points
-    /// `vit_index`; linear in between, held outside (calibrated on the p_max of Table 2).
+    /// `vit_index`; linear in between, held outside (calibrated on the p_max of Table 2 with
+    /// the settled mean value engine's boundary).
     pub vit_soi: [f64; 3],
     /// Fuel index points of the VIT curve (1.0 = MCR).
     pub vit_index: [f64; 3],
 
     // --- wall heat transfer (Woschni 1967) ---
-    /// Multiplier on the Woschni coefficient (1.0 = the published correlation).
+    /// Multiplier on the Woschni coefficient (1.0 = the published correlation, fitted on
+    /// small high-speed engines). 0.5: calibration, the lower end of the 0.5-1 scalings used
+    /// for large low-speed two-strokes in zero-dimensional models; with 1.0 the indicated
+    /// efficiency stays at ~0.49, below what the S60MC's fuel consumption implies (~0.52).
+    /// With it the walls take 3-4 % of the heat released.
     pub woschni_scale: f64,
-    /// Mean wall temperature of cover, piston crown and liner, K (assumed: cover and crown run
-    /// at ~550-600 K, the liner top at ~450-500 K).
+    /// Mean wall temperature of cover, piston crown and liner, K: cover and crown run at
+    /// ~550-700 K, the liner top at ~450-500 K; 644 K (area-weighted towards the hot crown and
+    /// cover near TDC, where most heat flows) is set by the calibration with the other
+    /// heat-transfer and timing constants.
     pub wall_temperature: f64,
     /// Polytropic exponent of the motored pressure used by Woschni's combustion term.
     pub motored_exponent: f64,
 
     // --- integration ---
-    /// Largest crank-angle step, rad (the convergence study sets it; see tests).
+    /// Largest crank-angle step, rad, at and above `step_reference_speed`; below it the step
+    /// shrinks in proportion to the speed, down to half (at low speed the ports and valve pass
+    /// more gas per degree: at 30 rpm a fixed 1 deg step is 0.4 % off in p_max). 1 deg from
+    /// the convergence study (tests/engine_cylinders.rs): halving it moves p_max by < 0.15 %
+    /// at the Table 2 loads; 1.5 deg keeps p_max but moves the bank's gas exchange flows enough
+    /// to shift the closed-coupled scavenge pressure by ~2 %.
     pub max_step: f64,
+    /// Step factor while valve and ports are closed (compression, combustion, expansion),
+    /// where no gas exchange needs the fine step: 1.5 (halving both steps still moves p_max by
+    /// < 0.2 %, see the study).
+    pub closed_step_factor: f64,
+    /// Speed at and above which the step is `max_step`, rad/s (MCR, 105 rpm).
+    pub step_reference_speed: f64,
 }
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
@@ -105,16 +143,18 @@ impl Default for CylinderParams {
             bore: 0.600,
             stroke: 2.292,
             conrod: 2.460,
-            compression_ratio: 18.0,
+            compression_ratio: 18.51,
             reciprocating_mass: 6000.0,
-            port_height: 0.088 * 2.292,
+            port_height: 0.0915 * 2.292,
             port_width_share: 0.65,
             port_cd: 0.70,
-            evo: 110.0 * DEG,
+            evo: 119.2 * DEG,
             evc: 265.0 * DEG,
-            valve_open_ramp: 30.0 * DEG,
+            valve_open_ramp: 33.0 * DEG,
             valve_close_ramp: 45.0 * DEG,
-            valve_diameter: 0.27,
+            valve_lag: 0.0115,
+            valve_timing_speed: 105.0 * std::f64::consts::PI / 30.0,
+            valve_diameter: 0.285,
             valve_max_lift: 0.090,
             valve_cd: 0.65,
             scavenge_displacement: 3.0,
@@ -123,18 +163,20 @@ impl Default for CylinderParams {
             stoich_air_fuel: 14.3,
             wiebe_tau: 6.0 * DEG,
             wiebe_m1: 2.0,
-            wiebe_phi_zd: 35.0 * DEG,
-            wiebe_m2: 0.6,
+            wiebe_phi_zd: 33.5 * DEG,
+            wiebe_m2: 0.61,
             wiebe_qd: 0.85,
             fuel_ref: 12240e3 * 171.0 / 3.6e9 / (6.0 * 105.0 / 60.0),
-            phi_zd_fuel_exponent: 0.5,
+            phi_zd_fuel_exponent: 0.42,
             cetane_number: 38.0,
-            vit_soi: [-0.92 * DEG, -1.52 * DEG, -0.56 * DEG],
+            vit_soi: [-0.97 * DEG, -1.49 * DEG, 0.08 * DEG],
             vit_index: [0.63, 0.81, 1.0],
-            woschni_scale: 1.0,
-            wall_temperature: 550.0,
+            woschni_scale: 0.5,
+            wall_temperature: 644.0,
             motored_exponent: 1.36,
             max_step: 1.0 * DEG,
+            closed_step_factor: 1.5,
+            step_reference_speed: 105.0 * std::f64::consts::PI / 30.0,
         }
     }
 }
@@ -160,6 +202,8 @@ impl Snapshot for CylinderParams {
         self.evc.visit(s);
         self.valve_open_ramp.visit(s);
         self.valve_close_ramp.visit(s);
+        self.valve_lag.visit(s);
+        self.valve_timing_speed.visit(s);
         self.valve_diameter.visit(s);
         self.valve_max_lift.visit(s);
         self.valve_cd.visit(s);
@@ -181,5 +225,7 @@ impl Snapshot for CylinderParams {
         self.wall_temperature.visit(s);
         self.motored_exponent.visit(s);
         self.max_step.visit(s);
+        self.step_reference_speed.visit(s);
+        self.closed_step_factor.visit(s);
     }
 }

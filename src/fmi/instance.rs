@@ -128,13 +128,43 @@ type R = Result<(), Fmi2Status>;
 /// line telling the importer to split it. Stated in the model description's description.
 pub const MAX_COMMUNICATION_STEP: f64 = 3600.0;
 
+/// The surrogate's weights in the FMU's resources folder.
+pub const SURROGATE_FILE: &str = "pressure.mdnn";
+
 impl Instance {
     pub fn new(log: Logger, resources: Option<PathBuf>, interface_hash: u128) -> Instance {
-        Instance {
+        let mut inst = Instance {
             log,
             sim: fresh_sim(),
             resources,
             interface_hash,
+        };
+        inst.load_surrogate();
+        inst
+    }
+
+    /// Hand the surrogate's weights file from the resources to the engine. Without it the
+    /// instance still works; only `cylinderModel = surrogate` is then refused, with this reason.
+    fn load_surrogate(&mut self) {
+        let Some(dir) = &self.resources else {
+            return;
+        };
+        let path = dir.join(SURROGATE_FILE);
+        let loaded = std::fs::read(&path)
+            .map_err(|e| e.to_string())
+            .and_then(|bytes| self.sim.engine.load_surrogate(&bytes));
+        match loaded {
+            Ok(()) => self.event(&format!("surrogate weights loaded from {}", path.display())),
+            Err(e) => {
+                self.fail(
+                    Fmi2Status::Warning,
+                    &format!(
+                        "fmi2Instantiate: surrogate weights {}: {e}; cylinderModel = surrogate \
+                         is unavailable",
+                        path.display()
+                    ),
+                );
+            }
         }
     }
 
@@ -236,7 +266,7 @@ impl Instance {
     }
 
     fn apply_parameters(&mut self, name: &str) -> R {
-        if let Err(e) = self.sim.engine.params.validate() {
+        if let Err(e) = self.sim.engine.validate() {
             return Err(self.fail(
                 Fmi2Status::Error,
                 &format!("{name}: invalid parameters: {e}"),
@@ -257,7 +287,9 @@ impl Instance {
     /// Back to the state right after fmi2Instantiate (default parameters, time 0).
     pub fn reset(&mut self) -> R {
         self.check(Func::Reset, "fmi2Reset")?;
+        let weights = self.sim.engine.surrogate_weights();
         self.sim = fresh_sim();
+        self.sim.engine.set_surrogate_weights(weights);
         self.event("reset to the instantiated state");
         Ok(())
     }
@@ -284,7 +316,7 @@ impl Instance {
     fn refresh_for_get(&mut self) {
         if self.sim.mode == Mode::InitializationMode
             && self.sim.params_dirty
-            && self.sim.engine.params.validate().is_ok()
+            && self.sim.engine.validate().is_ok()
         {
             self.sim.engine.reinitialize();
             self.sim.params_dirty = false;

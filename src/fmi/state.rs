@@ -102,8 +102,13 @@ pub fn deserialize(
     if !finite.0 {
         return Err("FMU state holds a non-finite number".into());
     }
+    // The cylinder calibration is fixed per build (no FMU variable sets it): a state that
+    // carries another one is corrupt or from another version, and could not be stepped sanely.
+    let calibration = |e: &crate::Engine, i: usize| e.cylinders().bank().cylinder(i).params.clone();
+    if (0..6).any(|i| calibration(&sim.engine, i) != calibration(&template.engine, i)) {
+        return Err("FMU state holds another cylinder calibration".into());
+    }
     sim.engine
-        .params
         .validate()
         .map_err(|e| format!("FMU state holds invalid parameters: {e}"))?;
     sim.mode = mode;
@@ -180,11 +185,18 @@ mod tests {
             bad[word(k)..word(k) + 8].copy_from_slice(&f64::NAN.to_bits().to_le_bytes());
             match deserialize(&bad, 7, &template) {
                 Err(_) => rejected += 1,
-                Ok(back) => panic!("word {k}: NaN accepted: {:?}", back.clock),
+                // Only a counter (a u64 word, such as a cylinder's cycle count) can hold these
+                // bits as a value; the state must then still step to finite outputs.
+                Ok(mut back) => {
+                    back.engine.step(1.0);
+                    let mut finite = AllFinite(true);
+                    back.visit(&mut finite);
+                    assert!(finite.0, "word {k}: NaN bits accepted and then spread");
+                }
             }
         }
-        // Words that hold booleans reject NaN bits as a bad boolean; all must be refused.
-        assert_eq!(rejected, n_words);
+        // Every float and boolean word refuses NaN bits: all but the few counters.
+        assert!(rejected + 8 >= n_words, "{rejected} of {n_words} refused");
         let mut p = s.clone();
         p.engine.params.ambient_pressure = 5.0e5;
         assert!(deserialize(&serialize(&p, 7), 7, &template).is_err());

@@ -228,6 +228,23 @@ impl Inst {
         guid: &str,
         logging_on: bool,
     ) -> (Option<Inst>, Box<Sink>) {
+        Inst::try_new_at(
+            name,
+            fmu_type,
+            guid,
+            logging_on,
+            "file:///nonexistent/resources",
+        )
+    }
+
+    /// As `try_new`, with the resource location `resources` (a file URI).
+    pub fn try_new_at(
+        name: &str,
+        fmu_type: c_int,
+        guid: &str,
+        logging_on: bool,
+        resources: &str,
+    ) -> (Option<Inst>, Box<Sink>) {
         let sink = Box::new(Sink::default());
         let callbacks = Box::new(Callbacks {
             logger: Some(logger),
@@ -238,7 +255,7 @@ impl Inst {
         });
         let name = CString::new(name).unwrap();
         let guid = CString::new(guid).unwrap();
-        let res = CString::new("file:///nonexistent/resources").unwrap();
+        let res = CString::new(resources).unwrap();
         let c = unsafe {
             (api().instantiate)(
                 name.as_ptr(),

@@ -1,0 +1,594 @@
+//! The six crank-angle cylinders inside the mean value engine (paper, section IV: the
+//! "comprehensive model"): the MVEM advances in time, the cylinders follow in crank angle,
+//! dphi = 6 n dt (MODEL.md (42)).
+//!
+//! # Modes
+//!
+//! - [`CylinderModel::MeanValue`]: cylinders not integrated (pure MVEM, fastest). The
+//!   per-cylinder outputs read 0.
+//! - [`CylinderModel::CrankAngle`] with [`CylinderCoupling::Open`] (the paper's
+//!   comprehensive model): the MVEM drives shaft and receivers; after each MVEM sub-step the
+//!   bank is advanced over the crank angle the shaft turned, with the boundary (p_scav, T_scav,
+//!   p_exh, T_exh, fuel per cycle from the actual rack, speed) frozen at the sub-step's start.
+//!   The cylinders give pressure traces and cycle figures; nothing flows back.
+//! - [`CylinderModel::CrankAngle`] with [`CylinderCoupling::Closed`]: the cylinders drive the
+//!   engine. Scheme per MVEM sub-step h (50 ms):
+//!   1. the rack comes from the governor at the sub-step's start; it reads the moving mean of
+//!      the speed over the last firing interval (60 deg of crank angle), as a governor
+//!      filters its pick-up: fed the instantaneous speed it would put the 6th-order ripple
+//!      into the rack, in phase with the injections (rack swinging +-0.1 at the default gain,
+//!      cylinders fuelled unevenly). A sample-and-hold mean per firing interval was tried and
+//!      rejected: its delay (up to ~0.15 s at part load) destabilises the PI loop at the
+//!      default gain (crossover ~15 1/s); the moving mean delays by half an interval;
+//!   2. the bank and the shaft advance together in shaft steps of 7.5 deg (8 per firing
+//!      interval; the bank splits each into its own steps of at most
+//!      `CylinderParams::max_step`, 1 deg at MCR): shaft J dω/dt = Σ F_T R (mean over the 7.5 deg) -
+//!      T_f - T_load (explicit Euler per shaft step), receivers frozen. The speed ripple is
+//!      real;
+//!   3. the bank's flows, as moving means over the last firing interval (scavenge air out of
+//!      the scavenge receiver, exhaust mass and enthalpy into the exhaust receiver), replace
+//!      MVEM (1) and (6) in an RK4 sub-step of the air path (turbocharger, receivers, governor
+//!      integral) with the shaft held; the bank's torque, as the same moving mean, replaces
+//!      (5) in the outputs (indicated and brake torque and power; the per-cylinder tangential
+//!      forces are instantaneous). The moving mean keeps the receivers mean-value states, as the MVEM's are:
+//!      fed the flows of each 50 ms sub-step (half a firing interval) the exhaust receiver
+//!      swung +-0.4 bar and the firing pulses aliased into a 0.2 Hz beat of the whole air path
+//!      (a 50 ms communication step then differed from a 10 ms one by 25 % of a load step's
+//!      boost rise). Mass is conserved: the mean only delays the flows by half an interval.
+//!
+//!   Error of the scheme: over a sub-step the cylinders see the receivers frozen at its start
+//!   and the receivers see the cylinders' mean flows as constant (explicit splitting, first
+//!   order in h). The fastest air-path eigenvalue the frozen flows touch is the scavenge
+//!   receiver emptying through the cylinders, ~9 1/s at MCR (dm/dp_im ~ 5e-4 kg/(s Pa),
+//!   kRT/V ~ 1.8e4), so |lambda h| ~ 0.45 at h = 50 ms: stable, and in steady state no error
+//!   (the frozen flows are the cycle means). Measured against 10 ms communication steps (5x
+//!   finer splitting) on a 83.3 -> 95.5 rpm step, test `closed_coupling_splitting_error`.
+//!   A finer coupling would cost an RK4 evaluation per crank step; the shaft, which carries
+//!   the ripple, is the one state resolved in crank angle. Friction and propeller torque are
+//!   evaluated at the instantaneous speed.
+//!
+//! - [`CylinderModel::Surrogate`]: the mean value engine as in `MeanValue`, the cylinder
+//!   pressure outputs from the neural-network surrogate (engine_surrogate.rs); `Engine::validate`
+//!   refuses it until the weights are loaded.
+//!
+//! Nothing here allocates per step; the state (bank and frozen means) is plain data.
+
+use crate::cylinder::{BankFlows, Boundary, CylinderBank, CylinderParams};
+use crate::engine::{Engine, RackMode};
+use crate::mean_cylinder::CylinderPoint;
+use crate::params::*;
+use crate::snapshot::{Slots, Snapshot};
+use crate::{friction, propeller, shaft};
+use std::f64::consts::PI;
+
+/// Which cylinder model runs inside the engine (FMU `cylinderModel`: 0, 1, 2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum CylinderModel {
+    /// Six single-zone crank-angle cylinders (code 0, default).
+    #[default]
+    CrankAngle,
+    /// Neural-network pressure surrogate (code 1), once its weights are loaded.
+    Surrogate,
+    /// Mean value cylinders only (code 2).
+    MeanValue,
+}
+
+/// How the crank-angle cylinders are coupled (FMU `cylinderCoupling`: 0, 1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum CylinderCoupling {
+    /// MVEM drives shaft and receivers, cylinders follow (code 0, default).
+    #[default]
+    Open,
+    /// Cylinder torque drives the shaft, cylinder flows drive the receivers (code 1).
+    Closed,
+}
+
+impl CylinderModel {
+    pub fn code(self) -> u64 {
+        match self {
+            CylinderModel::CrankAngle => 0,
+            CylinderModel::Surrogate => 1,
+            CylinderModel::MeanValue => 2,
+        }
+    }
+    pub fn from_code(c: u64) -> Option<CylinderModel> {
+        match c {
+            0 => Some(CylinderModel::CrankAngle),
+            1 => Some(CylinderModel::Surrogate),
+            2 => Some(CylinderModel::MeanValue),
+            _ => None,
+        }
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            CylinderModel::CrankAngle => "crankAngle",
+            CylinderModel::Surrogate => "surrogate",
+            CylinderModel::MeanValue => "meanValue",
+        }
+    }
+}
+
+impl CylinderCoupling {
+    pub fn code(self) -> u64 {
+        match self {
+            CylinderCoupling::Open => 0,
+            CylinderCoupling::Closed => 1,
+        }
+    }
+    pub fn from_code(c: u64) -> Option<CylinderCoupling> {
+        match c {
+            0 => Some(CylinderCoupling::Open),
+            1 => Some(CylinderCoupling::Closed),
+            _ => None,
+        }
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            CylinderCoupling::Open => "open",
+            CylinderCoupling::Closed => "closed",
+        }
+    }
+}
+
+impl Snapshot for CylinderModel {
+    fn visit(&mut self, s: &mut dyn Slots) {
+        let mut c = self.code();
+        s.u64(&mut c);
+        match CylinderModel::from_code(c) {
+            Some(m) => *self = m,
+            None => s.invalid("cylinder model code"),
+        }
+    }
+}
+
+impl Snapshot for CylinderCoupling {
+    fn visit(&mut self, s: &mut dyn Slots) {
+        let mut c = self.code();
+        s.u64(&mut c);
+        match CylinderCoupling::from_code(c) {
+            Some(m) => *self = m,
+            None => s.invalid("cylinder coupling code"),
+        }
+    }
+}
+
+/// Mean flows of the bank over the last sub-step, fed to the MVEM derivatives in closed mode.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct BankMeans {
+    /// The air path takes its cylinder flows from here (closed mode, after the first step).
+    pub active: bool,
+    /// Mean indicated torque over the last firing interval, N m (outputs only: the shaft
+    /// takes the instantaneous torque).
+    pub torque: f64,
+    /// Net scavenge air into the cylinders, kg/s.
+    pub scav_flow: f64,
+    /// Net exhaust gas out of the cylinders, kg/s, and its sensible enthalpy (ref. 298.15 K), W.
+    pub exh_flow: f64,
+    pub exh_enthalpy: f64,
+    /// The governor's speed measurement, rad/s: the moving mean over the last firing
+    /// interval.
+    pub omega_mean: f64,
+    /// The last `RING` shaft steps, newest at `ring_pos - 1`: scavenge mass in, exhaust mass
+    /// out, exhaust enthalpy out, time, crank angle, mean speed and mean torque of each (kg,
+    /// kg, J, s, rad, rad/s, N m). Flows, speed and torque are their means over the last
+    /// firing interval (60 deg).
+    pub ring: [[f64; 7]; RING],
+    pub ring_pos: u64,
+}
+
+impl Default for BankMeans {
+    fn default() -> Self {
+        BankMeans {
+            active: false,
+            torque: 0.0,
+            scav_flow: 0.0,
+            exh_flow: 0.0,
+            exh_enthalpy: 0.0,
+            omega_mean: 0.0,
+            ring: [[0.0; 7]; RING],
+            ring_pos: 0,
+        }
+    }
+}
+
+impl BankMeans {
+    /// The ring filled with the present means (after a warm-up, or at the first closed step).
+    fn filled(mut self, omega: f64) -> BankMeans {
+        let omega = omega.max(0.1);
+        let dt = SHAFT_STEP / omega;
+        self.omega_mean = omega;
+        self.ring_pos = 0;
+        self.ring = [[
+            self.scav_flow * dt,
+            self.exh_flow * dt,
+            self.exh_enthalpy * dt,
+            dt,
+            SHAFT_STEP,
+            omega,
+            self.torque,
+        ]; RING];
+        self
+    }
+
+    /// Means over the newest entries that span one firing interval (the oldest one counted
+    /// in part): (scavenge flow, exhaust flow, exhaust enthalpy flow, speed, torque).
+    fn window_means(&self) -> (f64, f64, f64, f64, f64) {
+        let mut tot = [0.0; 5];
+        let (mut time, mut angle) = (0.0, 0.0);
+        for k in 1..=RING {
+            let e = &self.ring[(self.ring_pos as usize + RING - k) % RING];
+            let w = ((FIRING_INTERVAL - angle) / e[4].max(1e-12)).clamp(0.0, 1.0);
+            for (t, v) in tot
+                .iter_mut()
+                .zip([e[0], e[1], e[2], e[5] * e[3], e[6] * e[3]])
+            {
+                *t += w * v;
+            }
+            time += w * e[3];
+            angle += e[4];
+            if angle >= FIRING_INTERVAL {
+                break;
+            }
+        }
+        let time = time.max(1e-12);
+        (
+            tot[0] / time,
+            tot[1] / time,
+            tot[2] / time,
+            tot[3] / time,
+            tot[4] / time,
+        )
+    }
+}
+
+impl Snapshot for BankMeans {
+    fn visit(&mut self, s: &mut dyn Slots) {
+        self.active.visit(s);
+        self.torque.visit(s);
+        self.scav_flow.visit(s);
+        self.exh_flow.visit(s);
+        self.exh_enthalpy.visit(s);
+        self.omega_mean.visit(s);
+        self.ring.visit(s);
+        s.u64(&mut self.ring_pos);
+    }
+}
+
+/// Reference temperature of the cylinder model's sensible enthalpies, K.
+const H_REF_T: f64 = 298.15;
+/// Crank angle of one shaft step in closed coupling, rad (7.5 deg: 8 per firing interval, the cost of the shaft loop against the ripple's resolution).
+const SHAFT_STEP: f64 = 7.5 * PI / 180.0;
+/// Firing interval of the six-cylinder two-stroke, rad (60 deg).
+const FIRING_INTERVAL: f64 = PI / 3.0;
+/// Entries of the moving-mean ring: one firing interval even at very short communication
+/// steps (an entry per sub-step of at least 2 deg: 2 ms at 105 rpm is 1.26 deg, so 64).
+pub(crate) const RING: usize = 64;
+/// Revolutions run at a frozen boundary to warm the bank after a settle: afterwards p_max and
+/// IMEP move by < 2e-3 over 5 s of running (test `warm_up_leaves_the_bank_in_its_periodic_state`).
+const WARM_REVOLUTIONS: usize = 10;
+
+/// The bank inside the engine and the coupling's state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EngineCylinders {
+    pub(crate) bank: CylinderBank,
+    pub(crate) means: BankMeans,
+}
+
+impl Default for EngineCylinders {
+    fn default() -> Self {
+        EngineCylinders::new(CylinderParams::default())
+    }
+}
+
+impl EngineCylinders {
+    pub fn new(params: CylinderParams) -> EngineCylinders {
+        EngineCylinders {
+            bank: CylinderBank::new(params),
+            means: BankMeans::default(),
+        }
+    }
+
+    /// The bank (read only).
+    pub fn bank(&self) -> &CylinderBank {
+        &self.bank
+    }
+
+    /// In closed mode, put the bank's mean flows and torque in place of MVEM (1), (5), (6).
+    /// Returns the exhaust receiver's inflow as (mass flow, sum m T) with the enthalpy turned
+    /// into the receiver's constant-cp form: m T_eq = m 298.15 + H / cp_e.
+    pub(crate) fn closed_flows(&self, cyl: &mut CylinderPoint, cp_exh: f64) -> Option<(f64, f64)> {
+        if !self.means.active {
+            return None;
+        }
+        let m = &self.means;
+        cyl.air_flow = m.scav_flow;
+        cyl.torque = m.torque;
+        let h_in = m.exh_flow * H_REF_T + m.exh_enthalpy / cp_exh.max(500.0);
+        if m.exh_flow > 1e-9 {
+            cyl.exhaust_temperature = (h_in / m.exh_flow).clamp(T_MIN, T_MAX);
+        }
+        let omega = m.omega_mean.max(1e-3);
+        cyl.eta_i = if cyl.fuel_flow > 1e-9 {
+            (m.torque * omega / (cyl.fuel_flow * H_U)).max(0.0)
+        } else {
+            0.0
+        };
+        Some((m.exh_flow, h_in))
+    }
+
+    /// The speed the governor reads: in closed coupling the moving mean over the last firing
+    /// interval, else the shaft speed `omega`.
+    pub(crate) fn governor_speed(&self, omega: f64) -> f64 {
+        if self.means.active {
+            self.means.omega_mean
+        } else {
+            omega
+        }
+    }
+
+    /// Tangential force F_T (28) of cylinder `i` (0-based) now, N.
+    pub fn tangential_force(&self, i: usize, p_under: f64, omega: f64) -> f64 {
+        let c = self.bank.cylinder(i);
+        let f = crate::cylinder::forces::forces(
+            c.geometry(),
+            c.crank_angle(),
+            c.pressure(),
+            p_under,
+            omega,
+            c.params.reciprocating_mass,
+        );
+        if f.tangential.is_finite() {
+            f.tangential
+        } else {
+            0.0
+        }
+    }
+}
+
+impl Snapshot for EngineCylinders {
+    fn visit(&mut self, s: &mut dyn Slots) {
+        self.bank.visit(s);
+        self.means.visit(s);
+    }
+}
+
+impl Engine {
+    /// The cylinders run in crank angle (model `CrankAngle`).
+    pub fn crank_angle_cylinders(&self) -> bool {
+        self.params.cylinder_model == CylinderModel::CrankAngle
+    }
+
+    /// The engine with other crank-angle cylinder constants (a fresh bank, warmed at the
+    /// current state). The bank keeps them through `reinitialize`.
+    pub fn with_cylinder_params(mut self, params: CylinderParams) -> Engine {
+        self.cyl = EngineCylinders::new(params);
+        self.warm_cylinders();
+        self
+    }
+
+    /// The crank-angle cylinder constants in use.
+    pub fn cylinder_params(&self) -> &CylinderParams {
+        &self.cyl.bank.cylinder(0).params
+    }
+
+    /// The coupling state and bank (read only).
+    pub fn cylinders(&self) -> &EngineCylinders {
+        &self.cyl
+    }
+
+    /// The boundary the cylinders see now (receiver states, speed, actual rack and its fuel).
+    pub fn cylinder_boundary(&self) -> Boundary {
+        let x = *self.state();
+        let (_, a) = self.derivatives(&x, RackMode::Normal);
+        self.boundary_now(&x, a.rack, a.cyl.fuel_per_cycle)
+    }
+
+    /// The boundary the cylinders see at state `x` with rack `rack` and fuel per cycle `fuel`.
+    fn boundary_now(&self, x: &crate::engine::State, rack: f64, fuel: f64) -> Boundary {
+        Boundary {
+            p_scav: x.p_im,
+            t_scav: x.t_im,
+            p_exh: x.p_em,
+            t_exh: x.t_em,
+            fuel_per_cycle: fuel,
+            speed: x.omega,
+            fuel_index: rack,
+        }
+    }
+
+    /// One MVEM sub-step with the cylinders per the parameters.
+    pub(crate) fn coupled_sub_step(&mut self, h: f64) {
+        match (self.params.cylinder_model, self.params.cylinder_coupling) {
+            (CylinderModel::CrankAngle, CylinderCoupling::Open) => self.open_sub_step(h),
+            (CylinderModel::CrankAngle, CylinderCoupling::Closed) => self.closed_sub_step(h),
+            _ => {
+                self.cyl.means.active = false;
+                self.sub_step(h, RackMode::Normal);
+                self.surrogate_refresh(h * self.state().omega);
+            }
+        }
+    }
+
+    fn open_sub_step(&mut self, h: f64) {
+        self.cyl.means.active = false;
+        let x0 = *self.state();
+        let (_, a) = self.derivatives(&x0, RackMode::Normal);
+        let mut b = self.boundary_now(&x0, a.rack, a.cyl.fuel_per_cycle);
+        self.sub_step(h, RackMode::Normal);
+        // the crank angle the shaft turned (< 2 pi in one sub-step: omega h <= 1.5 rad)
+        let dtheta = (self.state().theta - x0.theta).rem_euclid(2.0 * PI);
+        b.speed = dtheta / h;
+        self.cyl.bank.advance(dtheta, &b);
+    }
+
+    fn closed_sub_step(&mut self, h: f64) {
+        let x0 = *self.state();
+        let (_, a) = self.derivatives(&x0, RackMode::Normal);
+        let mut b = self.boundary_now(&x0, a.rack, a.cyl.fuel_per_cycle);
+        let load_ext = a.load
+            - if self.params.propeller_law_load {
+                propeller::torque(x0.omega)
+            } else {
+                0.0
+            };
+        // shaft steps of 7.5 deg (8 per firing interval) resolve the 6th-order ripple; the bank
+        // splits each into its own crank-angle steps (<= max_step)
+        let n = ((x0.omega * h / SHAFT_STEP).ceil() as usize).clamp(1, 100_000);
+        let dt = h / n as f64;
+        let mut omega = x0.omega;
+        if !self.cyl.means.active {
+            // first closed step without a warm-up: start the rings from the mean value model
+            let m = BankMeans {
+                scav_flow: a.cyl.air_flow,
+                exh_flow: a.m_out,
+                exh_enthalpy: a.m_out
+                    * crate::gas::exhaust(a.cyl.exhaust_temperature, a.cyl.exhaust_phi).cp
+                    * (a.cyl.exhaust_temperature - H_REF_T),
+                ..BankMeans::default()
+            };
+            self.cyl.means = m.filled(x0.omega);
+        }
+        let mut means = self.cyl.means;
+        for _ in 0..n {
+            b.speed = omega;
+            let f = self.cyl.bank.advance_time(dt, &b);
+            let load = load_ext
+                + if self.params.propeller_law_load {
+                    propeller::torque(omega)
+                } else {
+                    0.0
+                };
+            let acc = shaft::acceleration(omega, f.torque, friction::torque(omega), load);
+            let omega1 = (omega + dt * acc).clamp(0.0, SHAFT_SPEED_MAX);
+            let slot = (means.ring_pos as usize) % RING;
+            means.ring[slot] = [
+                f.scav_mass_in,
+                f.exh_mass_out,
+                f.exh_enthalpy_out,
+                dt,
+                f.dphi,
+                0.5 * (omega + omega1),
+                f.torque,
+            ];
+            means.ring_pos = (means.ring_pos + 1) % RING as u64;
+            omega = omega1;
+        }
+        let (scav_flow, exh_flow, exh_enthalpy, omega_mean, torque) = means.window_means();
+        self.cyl.means = BankMeans {
+            active: true,
+            torque,
+            scav_flow,
+            exh_flow,
+            exh_enthalpy,
+            omega_mean,
+            ..means
+        };
+        // air path and governor over the sub-step with the shaft held
+        let theta = self.cyl.bank.crank_angle();
+        let x = self.state_mut();
+        x.omega = omega;
+        x.theta = theta;
+        self.sub_step(h, RackMode::Normal);
+    }
+
+    /// After a settle: restart the bank at the settled state and run it at that frozen
+    /// boundary until its cycle repeats; in closed mode the means then start from the bank's
+    /// last revolution.
+    pub(crate) fn warm_cylinders(&mut self) {
+        self.cyl.means = BankMeans::default();
+        if !self.crank_angle_cylinders() {
+            return;
+        }
+        let x = *self.state();
+        let (_, a) = self.derivatives(&x, RackMode::Normal);
+        let b = self.boundary_now(&x, a.rack, a.cyl.fuel_per_cycle);
+        self.cyl.bank.reset(&b, x.theta);
+        // advances of 30 deg, as the engine's sub-steps make them (the bank picks its own
+        // steps inside each; advances of a single step would never take the longer ones)
+        let n = 12;
+        let h = 2.0 * PI / n as f64;
+        let mut rev = BankFlows::default();
+        for r in 0..WARM_REVOLUTIONS {
+            for _ in 0..n {
+                let f = self.cyl.bank.advance(h, &b);
+                if r + 1 == WARM_REVOLUTIONS {
+                    rev.torque += f.torque * h;
+                    rev.scav_mass_in += f.scav_mass_in;
+                    rev.exh_mass_out += f.exh_mass_out;
+                    rev.exh_enthalpy_out += f.exh_enthalpy_out;
+                }
+            }
+        }
+        self.state_mut().theta = self.cyl.bank.crank_angle();
+        if self.params.cylinder_coupling == CylinderCoupling::Closed && x.omega > 0.0 {
+            let period = 2.0 * PI / x.omega;
+            self.cyl.means = BankMeans {
+                active: true,
+                torque: rev.torque / (2.0 * PI),
+                scav_flow: rev.scav_mass_in / period,
+                exh_flow: rev.exh_mass_out / period,
+                exh_enthalpy: rev.exh_enthalpy_out / period,
+                ..BankMeans::default()
+            }
+            .filled(x.omega);
+        }
+        self.refresh_outputs();
+    }
+
+    /// Cylinder `i` (1-based, 1..=6) figures for the outputs: 0 when the crank-angle cylinders
+    /// are not running or `i` is out of range.
+    pub fn cylinder_output(&self, i: usize, what: CylinderQuantity) -> f64 {
+        if i == 0 || i > 6 {
+            return 0.0;
+        }
+        if self.params.cylinder_model == CylinderModel::Surrogate {
+            return self.surrogate_output(i, what);
+        }
+        if !self.crank_angle_cylinders() {
+            return 0.0;
+        }
+        let c = self.cyl.bank.cylinder(i - 1);
+        let last = c.last_cycle();
+        let v = match what {
+            CylinderQuantity::Pressure => c.pressure(),
+            CylinderQuantity::Temperature => c.temperature(),
+            CylinderQuantity::PeakPressure => last.p_max,
+            CylinderQuantity::CompressionPressure => last.p_comp,
+            CylinderQuantity::Imep => last.imep,
+            CylinderQuantity::PeakPressureAngle => last.angle_p_max,
+            CylinderQuantity::TangentialForce => {
+                self.cyl
+                    .tangential_force(i - 1, self.state().p_im, self.state().omega)
+            }
+        };
+        if v.is_finite() {
+            v
+        } else {
+            0.0
+        }
+    }
+
+    /// Mean over the six cylinders of a last-cycle figure (0 when not running).
+    pub fn cylinder_mean(&self, what: CylinderQuantity) -> f64 {
+        (1..=6).map(|i| self.cylinder_output(i, what)).sum::<f64>() / 6.0
+    }
+}
+
+/// Per-cylinder quantities the engine reports.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CylinderQuantity {
+    /// Instantaneous cylinder pressure, Pa.
+    Pressure,
+    /// Instantaneous mean gas temperature, K.
+    Temperature,
+    /// Last complete cycle: peak pressure, Pa.
+    PeakPressure,
+    /// Last complete cycle: compression pressure, Pa.
+    CompressionPressure,
+    /// Last complete cycle: indicated mean effective pressure, Pa.
+    Imep,
+    /// Last complete cycle: crank angle of the peak pressure, rad ATDC.
+    PeakPressureAngle,
+    /// Instantaneous tangential force F_T on the crank pin (28), N.
+    TangentialForce,
+}
