@@ -506,7 +506,14 @@ impl Cylinder {
             return (x, temp);
         }
         let z = (x / xe).clamp(0.0, 1.0);
-        let f = 1.0 - (n * (1.0 - z).max(1e-12).ln()).exp();
+        let fresh = (1.0 - z).max(1e-12);
+        // integer shapes (the default 3) without ln/exp: this runs on every valve outflow step
+        let f = 1.0
+            - if n.fract() == 0.0 && n <= 8.0 {
+                fresh.powi(n as i32)
+            } else {
+                (n * fresh.ln()).exp()
+            };
         let ratio = if z > 1e-6 { f / z } else { n };
         let x_out = (xe * f).min(1.0).max(x);
         let t_out = (t_scav + ratio * (temp - t_scav)).clamp(150.0, 4000.0);
