@@ -90,6 +90,26 @@ fn bank_indicated_power_matches_the_mean_value_engine() {
             mvem / 1e3,
             (bank / mvem - 1.0) * 100.0
         );
+        // scavenge air, for the record (the closed coupling's part-load gap comes from here)
+        let cycles = 6.0 * e.outputs().shaft_speed / (2.0 * PI);
+        let air: f64 = (0..6)
+            .map(|i| {
+                e.cylinders()
+                    .bank()
+                    .cylinder(i)
+                    .last_cycle()
+                    .scavenge_mass_in
+            })
+            .sum::<f64>()
+            / 6.0
+            * cycles;
+        let pb = e.outputs().brake_power / 3.6e6; // kWh per s
+        println!(
+            "          scavenge air: bank {air:.2} kg/s ({:.2} kg/kWh), MVEM (1) {:.2} kg/s ({:.2} kg/kWh)",
+            air / pb,
+            e.outputs().cylinder_air_flow,
+            e.outputs().cylinder_air_flow / pb
+        );
         assert!((bank / mvem - 1.0).abs() < 0.03);
     }
 }
