@@ -485,8 +485,9 @@ impl Engine {
 
     /// After a settle: restart the bank at the settled state and run it at that frozen
     /// boundary until its cycle repeats; in closed mode the means then start from the bank's
-    /// last revolution.
-    pub(crate) fn warm_cylinders(&mut self) {
+    /// last revolution. `new` and `reinitialize` call it; call it after a `settle_at` of your
+    /// own (which settles the mean value model only).
+    pub fn warm_cylinders(&mut self) {
         self.cyl.means = BankMeans::default();
         if !self.crank_angle_cylinders() {
             return;
