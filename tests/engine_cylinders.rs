@@ -411,3 +411,61 @@ fn closed_coupling_outputs_are_cycle_means() {
     );
     assert!((hi - lo) / mean < 0.05);
 }
+
+#[test]
+fn closed_coupling_survives_load_rejection_fuel_cut_and_standstill() {
+    let mut e = Engine::new(EngineParams {
+        propeller_law_load: false,
+        cylinder_coupling: CylinderCoupling::Closed,
+        ..EngineParams::default()
+    });
+    e.inputs.fuel_index = 1.1;
+    e.inputs.load_torque = marine_diesel::params::MCR_TORQUE;
+    e.settle_at(105.0 * RPM);
+    e.warm_cylinders();
+    e.step(5.0);
+    let mut peak = 0.0f64;
+    let check = |e: &Engine, what: &str| {
+        let o = e.outputs();
+        let vals = [
+            o.shaft_speed,
+            o.brake_power,
+            o.scavenge_pressure,
+            o.exhaust_receiver_pressure,
+            o.turbocharger_speed,
+            e.cylinder_mean(Q::PeakPressure),
+            e.cylinder_output(1, Q::Pressure),
+            e.cylinder_output(1, Q::TangentialForce),
+        ];
+        assert!(vals.iter().all(|v| v.is_finite()), "{what}: {vals:?}");
+    };
+    // full load rejection at MCR: the mean value model's torque follows the rack at once and
+    // its governor catches the engine below the overspeed trip (tests/engine_transients.rs);
+    // the bank's torque follows only at each cylinder's next injection (up to 60 deg later)
+    // and the governor reads a firing-interval mean, so the closed engine overshoots to the
+    // trip, which cuts the fuel
+    e.inputs.load_torque = 0.0;
+    let mut tripped = false;
+    for _ in 0..2000 {
+        e.step(0.01);
+        check(&e, "load rejection");
+        peak = peak.max(e.outputs().shaft_speed);
+        tripped |= e.outputs().overspeed_trip;
+    }
+    // fuel cut and coast down to standstill with a drag torque
+    e.inputs.fuel_index = 0.0;
+    e.inputs.load_torque = 0.3 * marine_diesel::params::MCR_TORQUE;
+    for _ in 0..6000 {
+        e.step(0.01);
+        check(&e, "coast down");
+    }
+    let n_end = e.outputs().shaft_speed / RPM;
+    println!(
+        "closed coupling: peak after load rejection {:.1} rpm (overspeed trip: {tripped}), \
+         after fuel cut and 60 s of drag {:.2} rpm",
+        peak / RPM,
+        n_end
+    );
+    assert!(peak < 1.15 * 105.0 * RPM && (tripped || peak < 1.07 * 105.0 * RPM));
+    assert!(n_end < 1.0);
+}
