@@ -1,5 +1,5 @@
-//! The whole engine: the mean value model advanced in time (the crank-angle cylinders will be
-//! sub-stepped inside the same loop).
+//! The whole engine: the mean value model advanced in time, with the crank-angle cylinders
+//! sub-stepped in the same loop (engine_cylinders.rs).
 //!
 //! Integration: classical fourth-order Runge-Kutta at a fixed sub-step `SUB_STEP` = 50 ms.
 //! Why RK4 at 50 ms: the MVEM is not stiff once the turbine's flow function is linearised near
@@ -14,8 +14,8 @@
 //! core. A shorter `dt` than the sub-step is taken as one RK4 step of that length; a longer
 //! one as whole sub-steps plus one shorter remainder. Discrete states (blower hysteresis,
 //! overspeed trip) switch between sub-steps, never inside one, so the derivative within a
-//! sub-step is a continuous function. The crank-angle cylinders are meant to be sub-stepped
-//! inside `sub_step` (in crank angle, with the MVEM state frozen over the sub-step).
+//! sub-step is a continuous function. The crank-angle cylinders run around each sub-step
+//! (engine_cylinders.rs: open and closed coupling, or not at all in mean value mode).
 
 use crate::params::*;
 use crate::snapshot::{Slots, Snapshot};
