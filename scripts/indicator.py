@@ -1,7 +1,7 @@
 """Indicator diagrams of cylinder 1 at 50/75/100 % load (the paper's Fig. 9) from out/indicator.csv.
 
 The CSV is written by `cargo run --release --bin indicator` through the engine at its settled
-propeller-law points; columns phi_deg, load, p_bar, V_m3. Left: p against crank angle; right:
+propeller-law points; columns load_pct, speed_rpm, phi_deg, p_bar, V_m3, T_K. Left: p against crank angle; right:
 p against V in log-log axes (compression and expansion show as near-straight polytropes).
 
 Usage: python scripts/indicator.py [--csv out/indicator.csv] [--out out/indicator.png]
@@ -27,8 +27,8 @@ def main(argv=None):
     import matplotlib.pyplot as plt
 
     fig, (a, b) = plt.subplots(1, 2, figsize=(12, 5))
-    for load in np.unique(data["load"]):
-        d = data[data["load"] == load]
+    for load in np.unique(data["load_pct"]):
+        d = data[data["load_pct"] == load]
         phi = np.where(d["phi_deg"] > 180, d["phi_deg"] - 360, d["phi_deg"])
         order = np.argsort(phi)
         label = f"{load:.0f} % load"
