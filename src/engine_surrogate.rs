@@ -85,10 +85,8 @@ impl Engine {
         self.surrogate_refresh(0.0);
     }
 
-    /// Whether the engine can run as configured: the parameters are valid and, for the
-    /// surrogate cylinder model, its weights are loaded.
-    pub fn validate(&self) -> Result<(), String> {
-        self.params.validate()?;
+    /// The surrogate is not chosen, or its weights are loaded.
+    pub(crate) fn surrogate_ready(&self) -> Result<(), String> {
         if self.params.cylinder_model == CylinderModel::Surrogate && self.sur.weights.is_none() {
             return Err(
                 "cylinder_model = surrogate (cylinderModel = 1) needs the surrogate's \

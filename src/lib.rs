@@ -8,6 +8,7 @@ pub mod blower;
 pub mod compressor;
 pub mod cylinder;
 pub mod engine;
+pub mod engine_check;
 pub mod engine_cylinders;
 pub mod engine_surrogate;
 pub mod fmi;

@@ -262,6 +262,36 @@ impl Cylinder {
         c
     }
 
+    /// Whether this cylinder's state is one it can be advanced from: its derived quantities are
+    /// those of its parameters and its states lie in the physical envelope. A state restored
+    /// from corrupt bytes can fail this (a crank angle of -1e125 rad would never advance).
+    pub fn check(&self) -> Result<(), String> {
+        let derived = Geometry::new(&self.params) == self.geom
+            && self.woschni_factor == self.params.woschni_scale * woschni_factor(self.params.bore);
+        if !derived {
+            return Err("cylinder geometry does not match its parameters".into());
+        }
+        // The cycle window [pi, 3 pi) up to the rounding of its wrap.
+        let ok = (PI - 1e-6..3.0 * PI + 1e-6).contains(&self.phi)
+            && (0.0..TWO_PI).contains(&self.phase)
+            && self.y[M] > 0.0
+            && self.y[M] < 1e3
+            && (100.0..=5000.0).contains(&self.y[T])
+            && (0.0..=self.y[M]).contains(&self.y[MB])
+            && self.vol > 0.0
+            && self.vol < 10.0
+            && (0.0..=1.0).contains(&self.x_exh)
+            && (0.0..=0.5).contains(&self.last_step);
+        if ok {
+            Ok(())
+        } else {
+            Err(format!(
+                "cylinder state outside its envelope (phi {}, m {}, T {})",
+                self.phi, self.y[M], self.y[T]
+            ))
+        }
+    }
+
     /// Restart at crank angle `crank` (cylinder 1's angle, rad) with a motored charge of
     /// scavenge air: p and T polytropic from the scavenge state at BDC. The cycle under way is
     /// not counted (no fuel until the next injection).
