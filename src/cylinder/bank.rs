@@ -18,57 +18,9 @@ pub fn firing_phase(i: usize) -> f64 {
     k as f64 * 2.0 * PI / N_CYL as f64
 }
 
-/// Sums over the bank for one advance.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct BankFlows {
-    /// Crank angle advanced, rad, and the time, s.
-    pub dphi: f64,
-    pub dt: f64,
-    /// Net mass in through all scavenge ports, kg, and its enthalpy, J.
-    pub scav_mass_in: f64,
-    pub scav_enthalpy_in: f64,
-    /// Net mass out through all exhaust valves, kg, and its enthalpy, J.
-    pub exh_mass_out: f64,
-    pub exh_enthalpy_out: f64,
-    /// Outflow through the valves, kg, and its mass-averaged temperature, K.
-    pub exh_outflow: f64,
-    pub exh_temperature: f64,
-    /// Mean indicated torque of the bank over the advance (sum of F_T R), N m.
-    pub torque: f64,
-    /// Indicated work, J, and fuel burnt, kg.
-    pub work: f64,
-    pub fuel_mass: f64,
-}
-
-impl BankFlows {
-    /// Mean scavenge air flow into the cylinders, kg/s.
-    pub fn scav_mass_flow(&self) -> f64 {
-        if self.dt > 0.0 {
-            self.scav_mass_in / self.dt
-        } else {
-            0.0
-        }
-    }
-    /// Mean exhaust flow out of the cylinders, kg/s.
-    pub fn exh_mass_flow(&self) -> f64 {
-        if self.dt > 0.0 {
-            self.exh_mass_out / self.dt
-        } else {
-            0.0
-        }
-    }
-    fn add(&mut self, f: &InstantFlows) {
-        self.scav_mass_in += f.scav_mass_in;
-        self.scav_enthalpy_in += f.scav_enthalpy_in;
-        self.exh_mass_out += f.exh_mass_out;
-        self.exh_enthalpy_out += f.exh_enthalpy_out;
-        self.exh_temperature += f.exh_temperature * f.exh_outflow;
-        self.exh_outflow += f.exh_outflow;
-        self.torque += f.torque;
-        self.work += f.work;
-        self.fuel_mass += f.fuel_mass;
-    }
-}
+/// Sums over the bank for one advance: the cylinders' [`InstantFlows`] added up (the torque
+/// summed over the cylinders, the exhaust temperature mass-averaged over their outflows).
+pub type BankFlows = InstantFlows;
 
 /// Six cylinders sharing a boundary (one scavenge and one exhaust receiver).
 #[derive(Debug, Clone, PartialEq)]

@@ -86,6 +86,19 @@ impl InstantFlows {
             0.0
         }
     }
+    /// Add another cylinder's totals over the same advance (the exhaust temperature is summed
+    /// weighted by outflow; the caller divides by the summed outflow).
+    pub(crate) fn add(&mut self, f: &InstantFlows) {
+        self.scav_mass_in += f.scav_mass_in;
+        self.scav_enthalpy_in += f.scav_enthalpy_in;
+        self.exh_mass_out += f.exh_mass_out;
+        self.exh_enthalpy_out += f.exh_enthalpy_out;
+        self.exh_temperature += f.exh_temperature * f.exh_outflow;
+        self.exh_outflow += f.exh_outflow;
+        self.torque += f.torque;
+        self.work += f.work;
+        self.fuel_mass += f.fuel_mass;
+    }
 }
 
 /// What is latched or recorded within the running cycle.
