@@ -163,3 +163,40 @@ fn a_24_hour_voyage_stays_finite_without_drift_or_growth() {
         assert!(y <= x + 1024, "VmRSS grew from {x} to {y} KiB");
     }
 }
+
+/// The step path allocates nothing in the cylinder modes either: a minute of each, at the
+/// paper's 2 ms communication step and at 100 ms, after a warm-up outside the count.
+#[test]
+fn cylinder_modes_step_without_allocating() {
+    use marine_diesel::engine_cylinders::{CylinderCoupling, CylinderModel};
+    let weights = std::fs::read(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/build/resources/pressure.mdnn"
+    ))
+    .unwrap();
+    for (model, coupling) in [
+        (CylinderModel::CrankAngle, CylinderCoupling::Open),
+        (CylinderModel::CrankAngle, CylinderCoupling::Closed),
+        (CylinderModel::Surrogate, CylinderCoupling::Open),
+    ] {
+        let mut e = Engine::new(EngineParams {
+            cylinder_model: model,
+            cylinder_coupling: coupling,
+            ..EngineParams::default()
+        });
+        e.load_surrogate(&weights).unwrap();
+        e.step(10.0);
+        for h in [0.002, 0.1] {
+            COUNT_HERE.with(|c| c.set(true));
+            let before = ALLOCATIONS.load(Ordering::Relaxed);
+            for k in 0..(30.0 / h) as usize {
+                e.inputs.speed_setpoint = if k % 2000 < 1000 { 105.0 } else { 95.0 } * RPM;
+                e.step(h);
+            }
+            let n = ALLOCATIONS.load(Ordering::Relaxed) - before;
+            COUNT_HERE.with(|c| c.set(false));
+            assert_eq!(n, 0, "{model:?} {coupling:?} at h = {h}: {n} allocations");
+            assert!(finite(e.outputs()));
+        }
+    }
+}
