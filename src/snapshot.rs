@@ -37,6 +37,21 @@ impl<T: Snapshot, const N: usize> Snapshot for [T; N] {
     }
 }
 
+/// Whether every number `t` holds is finite (visits it in place; allocates nothing).
+pub fn all_finite<T: Snapshot>(t: &mut T) -> bool {
+    struct AllFinite(bool);
+    impl Slots for AllFinite {
+        fn f64(&mut self, v: &mut f64) {
+            self.0 &= v.is_finite();
+        }
+        fn bool(&mut self, _: &mut bool) {}
+        fn u64(&mut self, _: &mut u64) {}
+    }
+    let mut f = AllFinite(true);
+    t.visit(&mut f);
+    f.0
+}
+
 /// Magic bytes and format version at the head of every serialized state.
 pub const MAGIC: &[u8; 8] = b"MDSTATE\0";
 pub const FORMAT_VERSION: u32 = 1;

@@ -48,21 +48,9 @@ impl Rng {
     }
 }
 
-/// Visits the outputs without allocating: are all finite?
-struct AllFinite(bool);
-impl Slots for AllFinite {
-    fn f64(&mut self, v: &mut f64) {
-        self.0 &= v.is_finite();
-    }
-    fn bool(&mut self, _: &mut bool) {}
-    fn u64(&mut self, _: &mut u64) {}
-}
-
+/// Are all outputs finite? (Visits a copy; allocates nothing.)
 fn finite(o: &Outputs) -> bool {
-    let mut f = AllFinite(true);
-    let mut c = *o;
-    c.visit(&mut f);
-    f.0
+    marine_diesel::snapshot::all_finite(&mut o.clone())
 }
 
 fn vm_rss_kib() -> Option<u64> {

@@ -97,9 +97,7 @@ pub fn deserialize(
     let mut sim = template.clone();
     snapshot::from_bytes(&mut sim, &bytes[HEADER_LEN..]).map_err(|e| e.to_string())?;
     // Corrupt bytes must not smuggle a NaN to an output or an invalid parameter to the engine.
-    let mut finite = AllFinite(true);
-    sim.clone().visit(&mut finite);
-    if !finite.0 {
+    if !snapshot::all_finite(&mut sim.clone()) {
         return Err("FMU state holds a non-finite number".into());
     }
     // The cylinder calibration is fixed per build (no FMU variable sets it): a state that
@@ -113,17 +111,6 @@ pub fn deserialize(
         .map_err(|e| format!("FMU state holds invalid parameters: {e}"))?;
     sim.mode = mode;
     Ok(sim)
-}
-
-/// Visits a state and notes whether every number in it is finite.
-struct AllFinite(bool);
-
-impl Slots for AllFinite {
-    fn f64(&mut self, v: &mut f64) {
-        self.0 &= v.is_finite();
-    }
-    fn bool(&mut self, _: &mut bool) {}
-    fn u64(&mut self, _: &mut u64) {}
 }
 
 #[cfg(test)]
@@ -189,9 +176,10 @@ mod tests {
                 // bits as a value; the state must then still step to finite outputs.
                 Ok(mut back) => {
                     back.engine.step(1.0);
-                    let mut finite = AllFinite(true);
-                    back.visit(&mut finite);
-                    assert!(finite.0, "word {k}: NaN bits accepted and then spread");
+                    assert!(
+                        snapshot::all_finite(&mut back),
+                        "word {k}: NaN bits accepted and then spread"
+                    );
                 }
             }
         }
