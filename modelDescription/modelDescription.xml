@@ -341,7 +341,7 @@
     <ScalarVariable name="surge" valueReference="201" description="Compressor left of the surge line (flow clamped)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="overspeedTrip" valueReference="202" description="Fuel cut by the overspeed protection" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="overspeedTrip" valueReference="202" description="Fuel cut by the overspeed protection (trips at 107 % of MCR speed; latched until the speed is below 100 % and fuelIndex is brought to 0)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>

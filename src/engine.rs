@@ -351,7 +351,8 @@ impl Engine {
         self.x = x;
         let p_a = finite_or(self.params.ambient_pressure, 1.0e5).clamp(0.5e5, 1.5e5);
         self.blower_on = blower::switch(self.blower_on, x.p_im, p_a, x.omega);
-        self.overspeed_trip = governor::overspeed(self.overspeed_trip, x.omega);
+        let demand = finite_or(self.inputs.fuel_index, 0.0);
+        self.overspeed_trip = governor::overspeed(self.overspeed_trip, x.omega, demand);
     }
 
     /// Sanitised inputs: non-finite values fall back to safe ones, torque magnitude bounded.

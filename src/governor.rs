@@ -63,11 +63,17 @@ pub fn governor(
     }
 }
 
-/// Overspeed trip with reset: trips above OVERSPEED_TRIP, resets below OVERSPEED_RESET.
+/// Fuel demand (the fuel index input, the handle) at or below which a tripped engine resets.
+pub const TRIP_RESET_DEMAND: f64 = 0.01;
+
+/// Overspeed shutdown: trips above OVERSPEED_TRIP and latches, as on the engine's safety
+/// system, until the speed is below OVERSPEED_RESET and the fuel demand `demand` has been
+/// brought to stop (at or below [`TRIP_RESET_DEMAND`]); a self-resetting trip would refire the
+/// engine into the next overspeed.
 #[inline]
-pub fn overspeed(tripped: bool, omega: f64) -> bool {
+pub fn overspeed(tripped: bool, omega: f64, demand: f64) -> bool {
     if tripped {
-        omega >= OVERSPEED_RESET
+        omega >= OVERSPEED_RESET || demand > TRIP_RESET_DEMAND
     } else {
         omega > OVERSPEED_TRIP
     }
@@ -115,9 +121,12 @@ mod tests {
             governor(false, 6.0, 2.0, 0.0, 0.0, 0.0, 1.0, 1e5, 300.0, true).rack,
             0.0
         );
-        assert!(overspeed(false, 1.08 * MCR_SPEED));
-        assert!(overspeed(true, 1.02 * MCR_SPEED));
-        assert!(!overspeed(true, 0.99 * MCR_SPEED));
+        assert!(overspeed(false, 1.08 * MCR_SPEED, 1.0));
+        assert!(!overspeed(false, 1.06 * MCR_SPEED, 1.0));
+        assert!(overspeed(true, 1.02 * MCR_SPEED, 0.0));
+        // latched while the handle still asks for fuel, reset with the handle at stop
+        assert!(overspeed(true, 0.99 * MCR_SPEED, 0.6));
+        assert!(!overspeed(true, 0.99 * MCR_SPEED, 0.0));
         assert!(torque_limit(0.0) < torque_limit(MCR_SPEED));
     }
 }

@@ -142,6 +142,7 @@ fn overspeed_trip_through_the_fmu() {
     assert_eq!(i.set_real(&[vr("fuelIndex")], &[0.8]), OK);
     let trip = vr("overspeedTrip");
     let (mut tripped_at, mut max, mut reset_at) = (None, 0.0f64, None);
+    let mut latched = false;
     for k in 0..1200 {
         assert_eq!(i.step(k as f64 * 0.05, 0.05), OK);
         let n = i.real("shaftSpeed");
@@ -151,15 +152,21 @@ fn overspeed_trip_through_the_fmu() {
         if b[0] == 1 {
             assert_eq!(i.real("fuelIndexActual"), 0.0, "fuel cut reported");
             tripped_at.get_or_insert(n);
+            if n < 0.98 * OVERSPEED_RESET && !latched {
+                // still tripped below the reset speed: the handle goes to stop
+                latched = true;
+                assert_eq!(i.set_real(&[vr("fuelIndex")], &[0.0]), OK);
+            }
         } else if tripped_at.is_some() {
             reset_at.get_or_insert(n);
         }
     }
     let n = tripped_at.expect("overspeedTrip output became true");
     assert!(n >= OVERSPEED_TRIP && max < 1.12 * MCR_SPEED, "{n} {max}");
-    // The trip resets once the speed is back below 100 % of MCR.
+    // The trip latches below 100 % of MCR until the handle is at stop, then resets.
+    assert!(latched, "the trip did not latch");
     let r = reset_at.expect("overspeedTrip reset");
-    assert!(r < OVERSPEED_RESET * 1.01, "reset at {r}");
+    assert!(r < OVERSPEED_RESET, "reset at {r}");
 }
 
 #[test]

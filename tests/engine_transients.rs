@@ -155,7 +155,7 @@ fn overload_stops_the_engine_cleanly() {
 }
 
 /// Governor off, no load: the engine runs away, the overspeed protection cuts the fuel at
-/// 107 % and gives it back below 100 %.
+/// 107 % and gives it back below 100 % once the handle is at stop.
 #[test]
 fn overspeed_trip_cuts_and_resets() {
     let params = EngineParams {
@@ -166,7 +166,7 @@ fn overspeed_trip_cuts_and_resets() {
     let mut e = Engine::new(params);
     e.inputs.fuel_index = 0.6;
     let (mut tripped, mut reset, mut peak) = (false, false, 0.0f64);
-    let mut was_tripped = false;
+    let (mut was_tripped, mut latched_below_reset) = (false, false);
     for _ in 0..(60.0 / 0.01) as usize {
         e.step(0.01);
         let o = e.outputs();
@@ -176,18 +176,25 @@ fn overspeed_trip_cuts_and_resets() {
             tripped = true;
             assert_eq!(o.fuel_index_actual, 0.0);
             assert_eq!(o.fuel_mass_flow, 0.0);
+            if o.shaft_speed < 0.98 * MCR_SPEED {
+                // Latched below the reset speed while the handle asks for fuel; the engineer
+                // now brings the handle to stop.
+                latched_below_reset |= e.inputs.fuel_index > 0.0;
+                e.inputs.fuel_index = 0.0;
+            }
         } else if was_tripped {
-            // Just reset: the speed has fallen below 100 %.
+            // Just reset: below 100 % and with the handle at stop.
             reset = true;
             assert!(
                 o.shaft_speed < MCR_SPEED,
                 "reset at {} rpm",
                 o.shaft_speed / RPM
             );
+            assert_eq!(e.inputs.fuel_index, 0.0);
         }
         was_tripped = o.overspeed_trip;
     }
-    assert!(tripped && reset);
+    assert!(tripped && latched_below_reset && reset);
     assert!(peak < OVERSPEED_TRIP + 0.2 * RPM, "peak {} rpm", peak / RPM);
 }
 

@@ -759,7 +759,8 @@ fn build() -> Table {
     t.push(bool_out(
         202,
         "overspeedTrip",
-        "Fuel cut by the overspeed protection",
+        "Fuel cut by the overspeed protection (trips at 107 % of MCR speed; latched until the \
+         speed is below 100 % and fuelIndex is brought to 0)",
         |e, _| e.outputs().overspeed_trip,
     ));
 
