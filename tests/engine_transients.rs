@@ -169,8 +169,8 @@ fn overspeed_trip_cuts_and_resets() {
     let (mut was_tripped, mut latched_below_reset) = (false, false);
     for _ in 0..(60.0 / 0.01) as usize {
         e.step(0.01);
-        let o = e.outputs();
-        assert!(finite(o));
+        let o = *e.outputs();
+        assert!(finite(&o));
         peak = peak.max(o.shaft_speed);
         if o.overspeed_trip {
             tripped = true;
