@@ -23,6 +23,14 @@ fn within(name: &str, x: f64, (lo, hi): (f64, f64)) -> Result<(), String> {
 }
 
 impl Engine {
+    /// Whether `other` carries the same cylinder calibration. It is fixed per build (no user
+    /// parameter sets it), so a restored state with another one is corrupt or from another
+    /// version, and could not be stepped sanely.
+    pub fn same_calibration(&self, other: &Engine) -> bool {
+        let (a, b) = (self.cylinders().bank(), other.cylinders().bank());
+        (0..6).all(|i| a.cylinder(i).params == b.cylinder(i).params)
+    }
+
     /// Whether the engine can run as configured and as it stands.
     pub fn validate(&self) -> Result<(), String> {
         self.params.validate()?;

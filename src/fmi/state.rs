@@ -100,10 +100,7 @@ pub fn deserialize(
     if !snapshot::all_finite(&mut sim.clone()) {
         return Err("FMU state holds a non-finite number".into());
     }
-    // The cylinder calibration is fixed per build (no FMU variable sets it): a state that
-    // carries another one is corrupt or from another version, and could not be stepped sanely.
-    let calibration = |e: &crate::Engine, i: usize| e.cylinders().bank().cylinder(i).params.clone();
-    if (0..6).any(|i| calibration(&sim.engine, i) != calibration(&template.engine, i)) {
+    if !sim.engine.same_calibration(&template.engine) {
         return Err("FMU state holds another cylinder calibration".into());
     }
     sim.engine
