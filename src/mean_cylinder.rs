@@ -29,7 +29,10 @@ pub struct CylinderPoint {
 /// Volumetric (delivery) coefficient eta_v of (1) at shaft speed `omega`.
 #[inline]
 pub fn eta_v(omega: f64) -> f64 {
-    ETA_V * (1.0 + ETA_V_SLOPE * (1.0 - omega.max(0.0) * (1.0 / MCR_SPEED))).max(0.0)
+    // the quadratic is held at its peak below the speed where it peaks (about 82 rpm)
+    let x_peak = -ETA_V_SLOPE / (2.0 * ETA_V_CURVE);
+    let x = (1.0 - omega.max(0.0) * (1.0 / MCR_SPEED)).min(x_peak);
+    ETA_V * (1.0 + ETA_V_SLOPE * x + ETA_V_CURVE * x * x)
 }
 
 /// Air per cylinder per cycle, kg: eta_v p_im Vd / (R T_im), (1) without the cycle rate.

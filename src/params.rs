@@ -34,15 +34,25 @@ pub const H_U: f64 = 42.7e6;
 pub const L0: f64 = 14.3;
 /// Fuel per cylinder per cycle at fuel index 1.0, kg. Calibrated: the settled engine on the
 /// propeller law at 105 rpm needs rack 1.000 for 12 240 kW (test `mcr_power_at_fuel_index_one`).
-pub const FUEL_PER_CYCLE_REF: f64 = 0.05585;
-/// Volumetric (delivery) coefficient eta_v of (1). Above 1 on a uniflow two-stroke: it counts
-/// all air passed through the ports, part of which blows through. Calibrated to ~8.7 kg/kWh
-/// exhaust gas at MCR (MAN B&W project guide figure for the S60MC: 8.5-9 kg/kWh).
-pub const ETA_V: f64 = 1.08;
-/// Rise of eta_v at lower speed: the scavenge ports stay open longer in time, so more air
-/// passes per cycle for the same pressure drop (MAN B&W part-load data show 9.5-10 kg/kWh of
-/// air at 50 % load against ~8.7 at MCR). eta_v = ETA_V (1 + ETA_V_SLOPE (1 - n / 105 rpm)).
-pub const ETA_V_SLOPE: f64 = 0.6;
+pub const FUEL_PER_CYCLE_REF: f64 = 0.05591;
+/// Volumetric (delivery) coefficient eta_v of (1) at MCR. Above 1 on a uniflow two-stroke: it
+/// counts all air passed through the ports, part of which blows through (~8.6 kg/kWh exhaust
+/// gas at MCR; MAN B&W project guide figure for the S60MC: 8.5-9 kg/kWh).
+///
+/// eta_v = ETA_V (1 + ETA_V_SLOPE x + ETA_V_CURVE x^2), x = 1 - n / 105 rpm, held at its peak
+/// (about 82 rpm) below. The three constants are fitted to the crank-angle cylinders: the air
+/// their ports and valve pass in closed coupling, settled on the propeller law at 50, 75 and
+/// 100 % load, divided by p_im Vd / (R T_im) per cycle. Their flow follows the scavenging
+/// pressure drop p_scav - p_exh, which rises and falls with the turbocharger's part-load
+/// matching, so a straight line in n does not follow them (residuals of +-1.5 %). The fit is
+/// what makes the open and the closed coupling settle on the same engine (within 2 %, test
+/// `open_and_closed_coupling_agree_in_steady_state`).
+pub const ETA_V: f64 = 1.0749;
+/// Slope of eta_v in x (see `ETA_V`): more air per cycle at lower speed, as the ports stay
+/// open longer in time.
+pub const ETA_V_SLOPE: f64 = 1.353;
+/// Curvature of eta_v in x (see `ETA_V`).
+pub const ETA_V_CURVE: f64 = -3.034;
 /// Scavenging coefficient phi_s of (3): air through the ports / air kept for combustion.
 /// 1.55 (trapping efficiency ~0.65, typical of uniflow scavenging) gives alpha ~2.2 at MCR.
 pub const PHI_S: f64 = 1.55;
@@ -133,11 +143,15 @@ pub const MAP_REVERSE_FLOW: f64 = 3.0;
 /// Churning power of the wheel at zero flow and nu = 1, W (5 % of the ~4.5 MW rated power).
 pub const MAP_CHURNING_POWER: f64 = 0.05 * 4.5e6;
 /// Efficiency: ETA_C_MAX (1 - CX (x - X_OPT)^2 - CN (nu - NU_OPT)^2), clamped 0.40..max.
+/// NU_OPT and CN (the fall of the efficiency at part-load speeds, to ~0.78 at 50 % engine load)
+/// are set together with the cylinder constants so that the crank-angle cylinders meet the
+/// p_comp and p_max of the paper's Table 2 in both couplings (a joint least-squares
+/// calibration of the turbocharger's part-load matching and the cylinder constants).
 pub const ETA_C_MAX: f64 = 0.85;
 pub const ETA_C_X_OPT: f64 = 0.55;
-pub const ETA_C_NU_OPT: f64 = 0.95;
+pub const ETA_C_NU_OPT: f64 = 0.947;
 pub const ETA_C_CX: f64 = 0.8;
-pub const ETA_C_CN: f64 = 0.3;
+pub const ETA_C_CN: f64 = 1.137;
 
 // ---------------------------------------------------------------- turbine (10)-(13)
 /// Equivalent nozzle area mu_t F_TA, m^2. Calibrated: p_em ~ 3.3 bar at MCR.

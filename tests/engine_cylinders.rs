@@ -64,12 +64,8 @@ fn table2_through_the_engine() {
             assert!(d.abs() < 2e-3, "cylinder {i} p_max off the mean by {d:e}");
         }
         assert!(e1.abs() < 0.02, "p_max {:.3} MPa at {rpm} rpm", p_max / 1e6);
-        // p_comp: the margin at 75 % is small (~0.05 %): the mean value engine's part-load
-        // receiver pressures against the measured p_comp ratios leave a ~3.7 % spread between
-        // 50 and 75 % load that the cylinder's constants only just close
-        let tol = 0.02;
         assert!(
-            e2.abs() < tol,
+            e2.abs() < 0.02,
             "p_comp {:.3} MPa at {rpm} rpm",
             p_comp / 1e6
         );
@@ -144,7 +140,7 @@ fn halving_the_crank_step_changes_pmax_by_less_than_0_2_percent() {
 
 #[test]
 fn open_and_closed_coupling_agree_in_steady_state() {
-    for &rpm in &[105.0, 83.3] {
+    for &(rpm, _, _) in MEASURED.iter().rev() {
         let open = settled_open(rpm);
         let mut closed = engine(rpm, CylinderCoupling::Closed);
         // the bank needs a little more rack than the MVEM at MCR: leave the governor headroom
@@ -185,20 +181,7 @@ fn open_and_closed_coupling_agree_in_steady_state() {
             );
         }
         for (name, a, b) in rows {
-            // 2 % at MCR, and at 50 % load for brake power and speed. At 50 % load the closed
-            // engine settles ~11 % higher in scavenge pressure and ~8 % in p_max: the bank's
-            // ports and valve pass ~25 % more air than MVEM (1) there (their flow follows the
-            // scavenging pressure drop p_scav - p_exh, which the mean value model's eta_v
-            // ignores), so more gas reaches the fixed turbine nozzle and the turbocharger runs
-            // faster. Closing that gap needs (1) recalibrated against the ports (or a flow
-            // law in (1) on the pressure drop): open work, reported. The part-load bounds guard
-            // the coupling against regressions, not the physics.
-            let tol = match (rpm > 100.0, name) {
-                (true, _) | (false, "brake power kW") | (false, "speed rpm") => 0.02,
-                (false, "p_scav bar") => 0.13,
-                _ => 0.10,
-            };
-            assert!((b / a - 1.0).abs() < tol, "{name}: open {a}, closed {b}");
+            assert!((b / a - 1.0).abs() < 0.02, "{name}: open {a}, closed {b}");
         }
         assert!(n_max > n_min, "closed coupling shows no speed ripple");
     }

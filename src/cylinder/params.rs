@@ -36,7 +36,7 @@ pub struct CylinderParams {
 
     // --- exhaust valve (one central valve, hydraulically driven from the camshaft) ---
     /// Exhaust valve opening at `valve_timing_speed`, start of lift, rad ATDC. MC engines open
-    /// at about 105-125 deg ATDC; 119.2 deg is set, together with the Wiebe law, the wall heat
+    /// at about 105-125 deg ATDC; 119.0 deg is set, together with the Wiebe law, the wall heat
     /// and the VIT points, so that the bank's indicated power matches the mean value engine's
     /// (whose fuel consumption is the S60MC's) at 50/75/100 % load: a later opening keeps
     /// more expansion work (calibration, tests/engine_cylinders.rs).
@@ -52,7 +52,7 @@ pub struct CylinderParams {
     /// column and closes on an air spring, so the valve events lag the cam by a roughly fixed
     /// time; in crank angle they come `valve_lag (omega - valve_timing_speed)` later than
     /// `evo`/`evc` (which hold at `valve_timing_speed`): at part load the valve closes earlier
-    /// in crank angle (0.9 deg at 83 rpm with 11.5 ms). 11.5 ms is a calibration on the
+    /// in crank angle (0.13 deg at 83 rpm with 1.6 ms). 1.6 ms is a calibration on the
     /// part-load p_comp of Table 2 (the order of a hydraulic push-rod's delay; not a measured
     /// figure).
     pub valve_lag: f64,
@@ -92,7 +92,7 @@ pub struct CylinderParams {
     /// Fuel per cycle that phi_zd refers to, kg (MCR: 12 240 kW, 171 g/kWh, 10.5 cycles/s).
     pub fuel_ref: f64,
     /// Exponent of the diffusion duration on fuel per cycle: injection lasts longer with more
-    /// fuel, phi_zd = phi_zd_ref (m_f / m_f_ref)^e (0.42: calibration on the part-load
+    /// fuel, phi_zd = phi_zd_ref (m_f / m_f_ref)^e (0.459: calibration on the part-load
     /// indicated power; 0.5 would be a fixed injection rate through a fixed nozzle).
     pub phi_zd_fuel_exponent: f64,
     /// Cetane number for the Hardenberg-Hase ignition delay (HFO: about 35-40).
@@ -106,8 +106,9 @@ pub struct CylinderParams {
 
     // --- wall heat transfer (Woschni 1967) ---
     /// Multiplier on the Woschni coefficient (1.0 = the published correlation, fitted on
-    /// small high-speed engines). 0.5: calibration, the lower end of the 0.5-1 scalings used
-    /// for large low-speed two-strokes in zero-dimensional models; with 1.0 the indicated
+    /// small high-speed engines). 0.459: calibration (jointly with the timing constants and the
+    /// turbocharger's part-load matching, on Table 2 in both couplings), just under the 0.5-1
+    /// scalings used for large low-speed two-strokes in zero-dimensional models; with 1.0 the indicated
     /// efficiency stays at ~0.49, below what the S60MC's fuel consumption implies (~0.52).
     /// With it the walls take 3-4 % of the heat released.
     pub woschni_scale: f64,
@@ -143,16 +144,16 @@ impl Default for CylinderParams {
             bore: 0.600,
             stroke: 2.292,
             conrod: 2.460,
-            compression_ratio: 18.51,
+            compression_ratio: 18.578,
             reciprocating_mass: 6000.0,
             port_height: 0.0915 * 2.292,
             port_width_share: 0.65,
             port_cd: 0.70,
-            evo: 119.2 * DEG,
+            evo: 119.0 * DEG,
             evc: 265.0 * DEG,
             valve_open_ramp: 33.0 * DEG,
             valve_close_ramp: 45.0 * DEG,
-            valve_lag: 0.0115,
+            valve_lag: 0.0016,
             valve_timing_speed: 105.0 * std::f64::consts::PI / 30.0,
             valve_diameter: 0.285,
             valve_max_lift: 0.090,
@@ -167,11 +168,11 @@ impl Default for CylinderParams {
             wiebe_m2: 0.61,
             wiebe_qd: 0.85,
             fuel_ref: 12240e3 * 171.0 / 3.6e9 / (6.0 * 105.0 / 60.0),
-            phi_zd_fuel_exponent: 0.42,
+            phi_zd_fuel_exponent: 0.459,
             cetane_number: 38.0,
-            vit_soi: [-0.97 * DEG, -1.49 * DEG, 0.08 * DEG],
+            vit_soi: [-0.957 * DEG, -1.350 * DEG, 0.08 * DEG],
             vit_index: [0.63, 0.81, 1.0],
-            woschni_scale: 0.5,
+            woschni_scale: 0.459,
             wall_temperature: 644.0,
             motored_exponent: 1.36,
             max_step: 1.0 * DEG,
