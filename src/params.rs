@@ -47,12 +47,12 @@ pub const FUEL_PER_CYCLE_REF: f64 = 0.05591;
 /// matching, so a straight line in n does not follow them (residuals of +-1.5 %). The fit is
 /// what makes the open and the closed coupling settle on the same engine (within 2 %, test
 /// `open_and_closed_coupling_agree_in_steady_state`).
-pub const ETA_V: f64 = 1.0749;
+pub const ETA_V: f64 = 1.0708;
 /// Slope of eta_v in x (see `ETA_V`): more air per cycle at lower speed, as the ports stay
 /// open longer in time.
-pub const ETA_V_SLOPE: f64 = 1.353;
+pub const ETA_V_SLOPE: f64 = 1.362;
 /// Curvature of eta_v in x (see `ETA_V`).
-pub const ETA_V_CURVE: f64 = -3.034;
+pub const ETA_V_CURVE: f64 = -2.992;
 /// Scavenging coefficient phi_s of (3): air through the ports / air kept for combustion.
 /// 1.55 (trapping efficiency ~0.65, typical of uniflow scavenging) gives alpha ~2.2 at MCR.
 pub const PHI_S: f64 = 1.55;
@@ -149,9 +149,9 @@ pub const MAP_CHURNING_POWER: f64 = 0.05 * 4.5e6;
 /// calibration of the turbocharger's part-load matching and the cylinder constants).
 pub const ETA_C_MAX: f64 = 0.85;
 pub const ETA_C_X_OPT: f64 = 0.55;
-pub const ETA_C_NU_OPT: f64 = 0.947;
+pub const ETA_C_NU_OPT: f64 = 0.943;
 pub const ETA_C_CX: f64 = 0.8;
-pub const ETA_C_CN: f64 = 1.137;
+pub const ETA_C_CN: f64 = 1.113;
 
 // ---------------------------------------------------------------- turbine (10)-(13)
 /// Equivalent nozzle area mu_t F_TA, m^2. Calibrated: p_em ~ 3.3 bar at MCR.

@@ -15,9 +15,15 @@ pub struct CylinderParams {
     /// 0.45-0.48; 2.460 m gives lambda = 0.466 for the 6S60MC (estimate, not a drawing value).
     pub conrod: f64,
     /// Geometric compression ratio (V_bdc / V_tdc). MC engines lie at about 17-20; the value is
-    /// set inside that range by the p_comp targets of Table 2 with the scavenge and exhaust
-    /// receiver states of the settled mean value engine as boundary (calibration,
-    /// tests/engine_cylinders.rs).
+    /// set inside that range by the p_comp targets of Table 2.
+    ///
+    /// Calibration: this ratio, `evo`, `valve_lag`, the Wiebe durations and shapes, the VIT
+    /// points and `woschni_scale` were fitted together with the compressor's part-load
+    /// efficiency and the mean value engine's delivery law (src/params.rs) by least squares on:
+    /// p_max and p_comp of Table 2 at 50/75/100 % load in open and in closed coupling, open
+    /// against closed scavenge pressure and p_max, the bank's indicated power against the mean
+    /// value engine's, and a smooth rise of the pressure to p_max (tests/engine_cylinders.rs
+    /// checks each target).
     pub compression_ratio: f64,
     /// Reciprocating mass m_j, kg: piston with rod (about 2.4 t), crosshead with guide shoes
     /// (about 2.0 t) and one third of the connecting rod (about 1.5 t): an estimate scaled from
@@ -36,7 +42,7 @@ pub struct CylinderParams {
 
     // --- exhaust valve (one central valve, hydraulically driven from the camshaft) ---
     /// Exhaust valve opening at `valve_timing_speed`, start of lift, rad ATDC. MC engines open
-    /// at about 105-125 deg ATDC; 119.0 deg is set, together with the Wiebe law, the wall heat
+    /// at about 105-125 deg ATDC; 119.16 deg is set, together with the Wiebe law, the wall heat
     /// and the VIT points, so that the bank's indicated power matches the mean value engine's
     /// (whose fuel consumption is the S60MC's) at 50/75/100 % load: a later opening keeps
     /// more expansion work (calibration, tests/engine_cylinders.rs).
@@ -52,9 +58,10 @@ pub struct CylinderParams {
     /// column and closes on an air spring, so the valve events lag the cam by a roughly fixed
     /// time; in crank angle they come `valve_lag (omega - valve_timing_speed)` later than
     /// `evo`/`evc` (which hold at `valve_timing_speed`): at part load the valve closes earlier
-    /// in crank angle (0.13 deg at 83 rpm with 1.6 ms). 1.6 ms is a calibration on the
-    /// part-load p_comp of Table 2 (the order of a hydraulic push-rod's delay; not a measured
-    /// figure).
+    /// in crank angle (0.8 deg at 83 rpm with 10 ms). The default is 0: the joint calibration
+    /// on Table 2 in both couplings (see `compression_ratio`) settled at no lag once the
+    /// turbocharger's part-load matching took its share; it stays a parameter for an engine
+    /// whose valve timing is measured at part load.
     pub valve_lag: f64,
     /// Speed at which `evo` and `evc` hold, rad/s (MCR, 105 rpm).
     pub valve_timing_speed: f64,
@@ -78,21 +85,22 @@ pub struct CylinderParams {
     pub combustion_efficiency: f64,
     /// Stoichiometric air/fuel ratio L0 (MODEL.md (3)).
     pub stoich_air_fuel: f64,
-    /// Premixed burn duration tau, rad.
+    /// Premixed burn duration tau, rad (4 deg: with the 5 % premixed share, a short ignition
+    /// kink of a few bar instead of a spike; large two-strokes burn little fuel premixed).
     pub wiebe_tau: f64,
     /// Premixed shape factor m1.
     pub wiebe_m1: f64,
-    /// Diffusion burn duration phi_zd at MCR fuel, rad (33.5 deg: calibration with the VIT
+    /// Diffusion burn duration phi_zd at MCR fuel, rad (37.85 deg: calibration with the VIT
     /// points on p_max and the indicated power).
     pub wiebe_phi_zd: f64,
-    /// Diffusion shape factor m2 (0.61: calibration, with phi_zd).
+    /// Diffusion shape factor m2 (0.685: calibration, with phi_zd).
     pub wiebe_m2: f64,
-    /// Diffusion share Q_d (large two-strokes burn mostly in diffusion).
+    /// Diffusion share Q_d (large two-strokes burn mostly in diffusion: 0.95).
     pub wiebe_qd: f64,
     /// Fuel per cycle that phi_zd refers to, kg (MCR: 12 240 kW, 171 g/kWh, 10.5 cycles/s).
     pub fuel_ref: f64,
     /// Exponent of the diffusion duration on fuel per cycle: injection lasts longer with more
-    /// fuel, phi_zd = phi_zd_ref (m_f / m_f_ref)^e (0.459: calibration on the part-load
+    /// fuel, phi_zd = phi_zd_ref (m_f / m_f_ref)^e (0.506: calibration on the part-load
     /// indicated power; 0.5 would be a fixed injection rate through a fixed nozzle).
     pub phi_zd_fuel_exponent: f64,
     /// Cetane number for the Hardenberg-Hase ignition delay (HFO: about 35-40).
@@ -106,7 +114,7 @@ pub struct CylinderParams {
 
     // --- wall heat transfer (Woschni 1967) ---
     /// Multiplier on the Woschni coefficient (1.0 = the published correlation, fitted on
-    /// small high-speed engines). 0.459: calibration (jointly with the timing constants and the
+    /// small high-speed engines). 0.446: calibration (jointly with the timing constants and the
     /// turbocharger's part-load matching, on Table 2 in both couplings), just under the 0.5-1
     /// scalings used for large low-speed two-strokes in zero-dimensional models; with 1.0 the indicated
     /// efficiency stays at ~0.49, below what the S60MC's fuel consumption implies (~0.52).
@@ -144,16 +152,16 @@ impl Default for CylinderParams {
             bore: 0.600,
             stroke: 2.292,
             conrod: 2.460,
-            compression_ratio: 18.578,
+            compression_ratio: 18.576,
             reciprocating_mass: 6000.0,
             port_height: 0.0915 * 2.292,
             port_width_share: 0.65,
             port_cd: 0.70,
-            evo: 119.0 * DEG,
+            evo: 119.16 * DEG,
             evc: 265.0 * DEG,
             valve_open_ramp: 33.0 * DEG,
             valve_close_ramp: 45.0 * DEG,
-            valve_lag: 0.0016,
+            valve_lag: 0.0,
             valve_timing_speed: 105.0 * std::f64::consts::PI / 30.0,
             valve_diameter: 0.285,
             valve_max_lift: 0.090,
@@ -162,17 +170,17 @@ impl Default for CylinderParams {
             lower_heating_value: 42.7e6,
             combustion_efficiency: 0.99,
             stoich_air_fuel: 14.3,
-            wiebe_tau: 6.0 * DEG,
+            wiebe_tau: 4.0 * DEG,
             wiebe_m1: 2.0,
-            wiebe_phi_zd: 33.5 * DEG,
-            wiebe_m2: 0.61,
-            wiebe_qd: 0.85,
+            wiebe_phi_zd: 37.85 * DEG,
+            wiebe_m2: 0.685,
+            wiebe_qd: 0.95,
             fuel_ref: 12240e3 * 171.0 / 3.6e9 / (6.0 * 105.0 / 60.0),
-            phi_zd_fuel_exponent: 0.459,
+            phi_zd_fuel_exponent: 0.506,
             cetane_number: 38.0,
-            vit_soi: [-0.957 * DEG, -1.350 * DEG, 0.08 * DEG],
+            vit_soi: [-0.838 * DEG, -1.568 * DEG, -0.604 * DEG],
             vit_index: [0.63, 0.81, 1.0],
-            woschni_scale: 0.459,
+            woschni_scale: 0.446,
             wall_temperature: 644.0,
             motored_exponent: 1.36,
             max_step: 1.0 * DEG,

@@ -115,12 +115,15 @@ pub struct ProductConfig {
 impl Default for ProductConfig {
     fn default() -> Self {
         ProductConfig {
-            // 13 loads: with only 30/50/70/90/100/110 % the larger networks over-fit between
+            // 14 loads: with only 30/50/70/90/100/110 % the larger networks over-fit between
             // the loads (train-surrogate --train-loads 30,50,70,90,100,110 shows it in the
             // validation column, on the cylinder model as on the synthetic source); the test
-            // loads stay out of training and validation
+            // loads stay out of training and validation. 0.375: the auxiliary blowers stop
+            // between 35 and 40 % load on the propeller law, a change of regime (scavenge
+            // against exhaust pressure) the network's inputs do not show, so it is trained on
+            // both sides of it
             train_loads: vec![
-                0.3, 0.35, 0.45, 0.5, 0.55, 0.65, 0.7, 0.75, 0.85, 0.9, 1.0, 1.05, 1.1,
+                0.3, 0.35, 0.375, 0.45, 0.5, 0.55, 0.65, 0.7, 0.75, 0.85, 0.9, 1.0, 1.05, 1.1,
             ],
             validation_loads: vec![0.425, 0.625, 0.875],
             test_loads: vec![0.4, 0.6, 0.8, 0.95],
