@@ -497,10 +497,16 @@ fn unsupported_functions_say_why() {
         let mut st = -1;
         assert_eq!((api().get_status)(i.c, 0, &mut st), DISCARD);
         let mut n = 0;
-        assert_eq!((api().get_integer_status)(i.c, 0, &mut n), ERROR);
+        // status the slave cannot return: fmi2Discard (FMI 2.0, 2.1.3); not a kind: fmi2Error
+        assert_eq!((api().get_integer_status)(i.c, 0, &mut n), DISCARD);
         let mut s: *const c_char = null();
         assert_eq!((api().get_string_status)(i.c, 1, &mut s), DISCARD);
-        assert_eq!((api().get_real_status)(i.c, 3, &mut x), ERROR, "wrong kind");
+        assert_eq!(
+            (api().get_real_status)(i.c, 3, &mut x),
+            DISCARD,
+            "kind of another getter"
+        );
+        assert_eq!((api().get_real_status)(i.c, 9, &mut x), ERROR, "not a kind");
         assert_eq!((api().get_real_status)(i.c, 2, &mut x), OK);
         // Still usable.
         assert_eq!(i.step(0.0, 0.01), OK);

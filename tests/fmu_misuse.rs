@@ -420,8 +420,8 @@ fn functions() -> Vec<(&'static str, &'static [St], c_int, Call)> {
         ),
         (
             "fmi2GetIntegerStatus",
-            NONE,
-            OK,
+            STATUS,
+            DISCARD,
             Box::new(|i, _| unsafe {
                 let mut n = 0;
                 (api().get_integer_status)(i.c, 0, &mut n)
@@ -1008,22 +1008,22 @@ fn bad_other(m: &mut Matrix) {
         m.case(st, "fmi2GetIntegerStatus NULL value", ERROR, |i| unsafe {
             (api().get_integer_status)(i.c, 0, null_mut())
         });
-        for kind in [-1, 99, TERMINATED] {
+        for (kind, want) in [(-1, ERROR), (99, ERROR), (TERMINATED, DISCARD)] {
             m.case(
                 st,
                 &format!("fmi2GetRealStatus kind {kind}"),
-                ERROR,
+                want,
                 |i| unsafe {
                     let mut x = 0.0;
                     (api().get_real_status)(i.c, kind, &mut x)
                 },
             );
         }
-        for kind in [-1, 99, LAST_SUCCESSFUL_TIME] {
+        for (kind, want) in [(-1, ERROR), (99, ERROR), (LAST_SUCCESSFUL_TIME, DISCARD)] {
             m.case(
                 st,
                 &format!("fmi2GetBooleanStatus kind {kind}"),
-                ERROR,
+                want,
                 |i| unsafe {
                     let mut x = 0;
                     (api().get_boolean_status)(i.c, kind, &mut x)

@@ -580,11 +580,9 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
         if value.is_null() {
             return Err(null_arg(i, NAME, "value"));
         }
-        i.check(Func::GetStatus, NAME)?;
-        Err(i.fail(
-            Fmi2Status::Error,
-            &format!("{NAME}: status kind {kind}: FMI 2.0 defines no integer status"),
-        ))
+        // FMI 2.0 defines no integer status: every kind is information this slave cannot
+        // return (fmi2Discard), or not a kind at all (fmi2Error)
+        i.status_kind(NAME, kind, -1)
     })
 }
 

@@ -503,13 +503,22 @@ impl Instance {
     }
 
     /// fmi2GetXXXStatus: only LastSuccessfulTime (Real) and Terminated (Boolean) are defined
-    /// for a slave that never returns fmi2Pending; the pending kinds answer fmi2Discard.
+    /// for a slave that never returns fmi2Pending; the pending kinds answer fmi2Discard. A kind
+    /// of fmi2StatusKind that this getter does not carry is status information the slave cannot
+    /// return, which the standard (2.1.3) answers with fmi2Discard; a number outside
+    /// fmi2StatusKind is an invalid argument (fmi2Error).
     pub fn status_kind(&self, name: &str, kind: i32, allowed: i32) -> R {
         self.check(Func::GetStatus, name)?;
-        if kind != allowed {
+        if !(FMI2_DO_STEP_STATUS..=FMI2_TERMINATED).contains(&kind) {
             return Err(self.fail(
                 Fmi2Status::Error,
-                &format!("{name}: status kind {kind} is not defined for this function"),
+                &format!("{name}: {kind} is not an fmi2StatusKind"),
+            ));
+        }
+        if kind != allowed {
+            return Err(self.fail(
+                Fmi2Status::Discard,
+                &format!("{name}: status kind {kind} is not delivered by this function"),
             ));
         }
         if kind == FMI2_DO_STEP_STATUS || kind == FMI2_PENDING_STATUS {
@@ -723,6 +732,10 @@ mod tests {
         );
         assert_eq!(
             i.status_kind("x", FMI2_TERMINATED, FMI2_LAST_SUCCESSFUL_TIME),
+            Err(Fmi2Status::Discard)
+        );
+        assert_eq!(
+            i.status_kind("x", 7, FMI2_LAST_SUCCESSFUL_TIME),
             Err(Fmi2Status::Error)
         );
     }
