@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MarineDiesel" guid="{de9ab0e6-4bd9-82dc-b0bc-835c522e688c}" description="MAN B&amp;W 6S60MC marine two-stroke diesel: mean value engine model with crank-angle cylinders. fmi2DoStep accepts communication steps up to 3600 s (longer ones: fmi2Error, split them)." version="0.1.0" license="MIT" generationTool="MarineDiesel package-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MarineDiesel" guid="{a63063d5-c201-8f6c-87e3-9978725b8476}" description="MAN B&amp;W 6S60MC marine two-stroke diesel: mean value engine model with crank-angle cylinders. fmi2DoStep accepts communication steps up to 3600 s (longer ones: fmi2Error, split them)." version="0.1.0" license="MIT" generationTool="MarineDiesel package-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MarineDiesel" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad/s">
@@ -76,6 +76,19 @@
     <SimpleType name="Time">
       <Real quantity="Time" unit="s"/>
     </SimpleType>
+    <SimpleType name="CylinderModel">
+      <Enumeration>
+        <Item name="crankAngle" value="0" description="Six single-zone crank-angle cylinders"/>
+        <Item name="surrogate" value="1" description="Cylinder pressure from the neural network in resources/pressure.mdnn"/>
+        <Item name="meanValue" value="2" description="Mean value cylinders only (fastest)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="CylinderCoupling">
+      <Enumeration>
+        <Item name="open" value="0" description="The mean value model drives shaft and receivers; the cylinders follow"/>
+        <Item name="closed" value="1" description="Cylinder torque drives the shaft, cylinder flows drive the receivers"/>
+      </Enumeration>
+    </SimpleType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Calls that return fmi2Warning or fmi2Discard"/>
@@ -119,11 +132,11 @@
     <ScalarVariable name="governorIntegralTime" valueReference="19" description="PI governor integral time" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" start="3" min="0.05" max="100"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinderModel" valueReference="16" description="Cylinder model code: 0 = crankAngle (six crank-angle cylinders), 1 = surrogate (cylinder pressure from the neural network in resources/pressure.mdnn), 2 = meanValue (mean value cylinders only, fastest)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0" min="0" max="2"/>
+    <ScalarVariable name="cylinderModel" valueReference="16" description="Cylinder model: crankAngle (six crank-angle cylinders), surrogate (cylinder pressure from the neural network), meanValue (mean value cylinders only, fastest)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="CylinderModel" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="cylinderCoupling" valueReference="17" description="Crank-angle cylinder coupling code: 0 = open (mean value model drives shaft and receivers, cylinders follow), 1 = closed (cylinder torque drives the shaft, cylinder flows drive the receivers)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0" min="0" max="1"/>
+    <ScalarVariable name="cylinderCoupling" valueReference="17" description="Crank-angle cylinder coupling: open (mean value model drives shaft and receivers, cylinders follow), closed (cylinder torque drives the shaft, cylinder flows drive the receivers)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="CylinderCoupling" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="shaftSpeed" valueReference="100" description="Crankshaft speed" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm"/>

@@ -233,6 +233,13 @@ fn integer_and_string_access() {
         assert_eq!((api().get_string)(i.c, &vr, 1, &mut s), ERROR);
         assert_eq!((api().set_integer)(i.c, &vr, 1, &n), ERROR);
         assert_eq!((api().set_string)(i.c, null(), 0, null()), OK);
+        // the Enumerations go through fmi2Get/SetInteger, not Real
+        let model = common::vr("cylinderModel");
+        assert_eq!(i.int("cylinderModel"), 0);
+        assert_eq!((api().get_real)(i.c, &model, 1, &mut 0.0), ERROR);
+        assert!(i
+            .sink
+            .has(ERROR, "logStatusError", "served by fmi2Get/SetInteger"));
         assert_eq!(
             (api().get_real)(i.c, null(), 1, &mut 0.0),
             ERROR,

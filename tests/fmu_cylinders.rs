@@ -1,5 +1,5 @@
-//! The crank-angle cylinders through the FMU's C ABI: the coded parameters `cylinderModel` and
-//! `cylinderCoupling`, the per-cylinder outputs, and the paper's 300 s manoeuvre in closed
+//! The crank-angle cylinders through the FMU's C ABI: the Enumeration parameters `cylinderModel`
+//! and `cylinderCoupling`, the per-cylinder outputs, and the paper's 300 s manoeuvre in closed
 //! coupling at the paper's 2 ms communication step.
 
 mod common;
@@ -10,7 +10,7 @@ fn closed_instance(name: &str) -> Inst {
     let i = Inst::new(name);
     assert_eq!(i.setup(0.0), OK);
     assert_eq!(i.enter_init(), OK);
-    assert_eq!(i.set_real(&[vr("cylinderCoupling")], &[1.0]), OK);
+    assert_eq!(i.set_int(&[vr("cylinderCoupling")], &[1]), OK);
     // rack limit above the MCR rack: the bank needs a little more than the mean value model
     assert_eq!(i.set_real(&[vr("fuelIndex")], &[1.1]), OK);
     assert_eq!(i.exit_init(), OK);
@@ -20,7 +20,7 @@ fn closed_instance(name: &str) -> Inst {
 #[test]
 fn paper_manoeuvre_in_closed_coupling_through_the_fmu() {
     let i = closed_instance("closed");
-    assert_eq!(i.real("cylinderCoupling"), 1.0);
+    assert_eq!(i.int("cylinderCoupling"), 1);
     let per_cyl: Vec<u32> = (1..=6)
         .flat_map(|c| {
             ["pressure", "peakPressure", "tangentialForce", "imep"]
@@ -66,7 +66,7 @@ fn mean_value_mode_zeroes_cylinder_outputs_and_surrogate_is_rejected() {
     let i = Inst::new("mv");
     assert_eq!(i.setup(0.0), OK);
     assert_eq!(i.enter_init(), OK);
-    assert_eq!(i.set_real(&[vr("cylinderModel")], &[2.0]), OK);
+    assert_eq!(i.set_int(&[vr("cylinderModel")], &[2]), OK);
     assert_eq!(i.exit_init(), OK);
     i.run(0.0, 0.1, 10);
     let (s, v) = i.get_real(&[vr("cylinder[1].pressure"), vr("peakPressure")]);
@@ -76,7 +76,7 @@ fn mean_value_mode_zeroes_cylinder_outputs_and_surrogate_is_rejected() {
     let j = Inst::new("surrogate");
     assert_eq!(j.setup(0.0), OK);
     assert_eq!(j.enter_init(), OK);
-    assert_eq!(j.set_real(&[vr("cylinderModel")], &[1.0]), OK);
+    assert_eq!(j.set_int(&[vr("cylinderModel")], &[1]), OK);
     assert_eq!(j.exit_init(), ERROR);
     assert!(j.sink.has(ERROR, "logStatusError", "surrogate"));
 }
@@ -90,7 +90,7 @@ fn surrogate_mode_serves_cylinder_pressure_from_the_shipped_weights() {
     assert!(i.sink.has(OK, "logEvents", "surrogate weights loaded"));
     assert_eq!(i.setup(0.0), OK);
     assert_eq!(i.enter_init(), OK);
-    assert_eq!(i.set_real(&[vr("cylinderModel")], &[1.0]), OK);
+    assert_eq!(i.set_int(&[vr("cylinderModel")], &[1]), OK);
     assert_eq!(i.exit_init(), OK);
     let names = [
         "cylinder[1].pressure",
@@ -116,4 +116,32 @@ fn surrogate_mode_serves_cylinder_pressure_from_the_shipped_weights() {
         .iter()
         .fold((f64::MAX, 0.0f64), |(a, b), &p| (a.min(p), b.max(p)));
     assert!(lo < 5e5 && hi > 5e6, "{lo} .. {hi}");
+}
+
+#[test]
+fn enumeration_parameters_take_their_items_only() {
+    let i = Inst::new("enum");
+    assert_eq!(i.setup(0.0), OK);
+    assert_eq!(i.enter_init(), OK);
+    let (model, coupling) = (vr("cylinderModel"), vr("cylinderCoupling"));
+    for bad in [-1, 3, 1_000_000] {
+        assert_eq!(i.set_int(&[model], &[bad]), ERROR, "cylinderModel = {bad}");
+    }
+    assert!(i.sink.has(
+        ERROR,
+        "logStatusError",
+        "0 = crankAngle, 1 = surrogate, 2 = meanValue"
+    ));
+    // a refused call applies none of its values
+    assert_eq!(i.set_int(&[coupling, model], &[1, 7]), ERROR);
+    assert_eq!((i.int("cylinderModel"), i.int("cylinderCoupling")), (0, 0));
+    assert_eq!(i.set_int(&[coupling, model], &[1, 2]), OK);
+    assert_eq!((i.int("cylinderModel"), i.int("cylinderCoupling")), (2, 1));
+    assert_eq!(i.set_int(&[vr("fuelIndex")], &[1]), ERROR, "a Real");
+    assert_eq!(i.exit_init(), OK);
+    // fixed parameters: not settable once initialized
+    assert_eq!(i.set_int(&[model], &[0]), ERROR);
+    assert_eq!(i.int("cylinderModel"), 2);
+    i.run(0.0, 0.1, 5);
+    assert!(i.real("shaftSpeed").is_finite());
 }

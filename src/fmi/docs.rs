@@ -1,7 +1,7 @@
 //! Human-readable listings of the interface, generated from the variable table: the FMU's
 //! `documentation/index.html` and the README's variable table (a test keeps that copy equal).
 
-use super::variables::{table, Variable};
+use super::variables::{table, Access, Variable};
 use super::MODEL_IDENTIFIER;
 
 fn escape(s: &str) -> String {
@@ -11,6 +11,9 @@ fn escape(s: &str) -> String {
 }
 
 fn unit(v: &Variable) -> String {
+    if let Access::Enumeration { ty, .. } = v.access {
+        return format!("Enumeration {}", ty.name);
+    }
     let base = v.quantity.unit().unwrap_or("1");
     match v.display_unit {
         Some(d) if d != base => format!("{base} ({d})"),
@@ -19,6 +22,14 @@ fn unit(v: &Variable) -> String {
 }
 
 fn range(v: &Variable) -> String {
+    if let Access::Enumeration { ty, .. } = v.access {
+        let items: Vec<String> = ty
+            .items
+            .iter()
+            .map(|(n, k, _)| format!("{k} = {n}"))
+            .collect();
+        return items.join(", ");
+    }
     match v.range() {
         (Some(lo), Some(hi)) => format!("{lo} .. {hi}"),
         _ => String::new(),

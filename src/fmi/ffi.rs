@@ -283,8 +283,8 @@ pub unsafe extern "C" fn fmi2GetInteger(
 ) -> Fmi2Status {
     with(c, "fmi2GetInteger", |i| {
         let vrs = slice(i, "fmi2GetInteger", "vr", vr, n)?;
-        slice_mut(i, "fmi2GetInteger", "value", value, n)?;
-        i.no_such_type(Func::Get, "fmi2GetInteger", vrs)
+        let out = slice_mut(i, "fmi2GetInteger", "value", value, n)?;
+        i.get_integer(vrs, out)
     })
 }
 
@@ -339,8 +339,8 @@ pub unsafe extern "C" fn fmi2SetInteger(
 ) -> Fmi2Status {
     with(c, "fmi2SetInteger", |i| {
         let vrs = slice(i, "fmi2SetInteger", "vr", vr, n)?;
-        slice(i, "fmi2SetInteger", "value", value, n)?;
-        i.no_such_type(Func::SetOther, "fmi2SetInteger", vrs)
+        let values = slice(i, "fmi2SetInteger", "value", value, n)?;
+        i.set_integer(vrs, values)
     })
 }
 

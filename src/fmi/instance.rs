@@ -13,7 +13,7 @@ use super::clock::Clock;
 use super::logger::{Category, Logger};
 use super::state::{self, FmuState, SimState};
 use super::types::*;
-use super::variables::{table, Access, Causality, Variable};
+use super::variables::{table, Access, Causality, Family, Variable};
 use crate::{Engine, EngineParams};
 use std::path::PathBuf;
 
@@ -294,15 +294,16 @@ impl Instance {
         Ok(())
     }
 
-    fn lookup(&self, name: &str, vr: u32, real: bool) -> Result<&'static Variable, Fmi2Status> {
+    fn lookup(&self, name: &str, vr: u32, family: Family) -> Result<&'static Variable, Fmi2Status> {
         match table().by_vr(vr) {
-            Some(v) if v.is_real() == real => Ok(v),
+            Some(v) if v.family() == family => Ok(v),
             Some(v) => Err(self.fail(
                 Fmi2Status::Error,
                 &format!(
-                    "{name}: value reference {vr} is {} {}",
+                    "{name}: value reference {vr} is {} {} (served by fmi2Get/Set{})",
                     v.type_name(),
-                    v.name
+                    v.name,
+                    v.family().as_str()
                 ),
             )),
             None => Err(self.fail(
@@ -327,7 +328,7 @@ impl Instance {
         self.check(Func::Get, "fmi2GetReal")?;
         self.refresh_for_get();
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            let v = self.lookup("fmi2GetReal", *vr, true)?;
+            let v = self.lookup("fmi2GetReal", *vr, Family::Real)?;
             if let Access::Real { get, .. } = v.access {
                 *o = get(&self.sim.engine, v.index);
             }
@@ -339,7 +340,7 @@ impl Instance {
         self.check(Func::Get, "fmi2GetBoolean")?;
         self.refresh_for_get();
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            let v = self.lookup("fmi2GetBoolean", *vr, false)?;
+            let v = self.lookup("fmi2GetBoolean", *vr, Family::Boolean)?;
             if let Access::Boolean { get, .. } = v.access {
                 *o = Fmi2Boolean::from(get(&self.sim.engine, v.index));
             }
@@ -347,7 +348,55 @@ impl Instance {
         Ok(())
     }
 
-    /// Integer and String: the FMU has none; any value reference is unknown.
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [Fmi2Integer]) -> R {
+        self.check(Func::Get, "fmi2GetInteger")?;
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            let v = self.lookup("fmi2GetInteger", *vr, Family::Integer)?;
+            if let Access::Enumeration { get, .. } = v.access {
+                *o = get(&self.sim.engine);
+            }
+        }
+        Ok(())
+    }
+
+    /// Enumerations: a value that is none of the type's items is refused, and then no value
+    /// of the call is applied.
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[Fmi2Integer]) -> R {
+        const NAME: &str = "fmi2SetInteger";
+        self.check(Func::SetOther, NAME)?;
+        for (vr, x) in vrs.iter().zip(values) {
+            let v = self.lookup(NAME, *vr, Family::Integer)?;
+            self.settable(NAME, v)?;
+            if let Access::Enumeration { ty, .. } = v.access {
+                if !ty.has(*x) {
+                    let items: Vec<String> = ty
+                        .items
+                        .iter()
+                        .map(|(n, k, _)| format!("{k} = {n}"))
+                        .collect();
+                    return Err(self.fail(
+                        Fmi2Status::Error,
+                        &format!(
+                            "{NAME}: {} = {x} rejected (items of {}: {}); value not applied",
+                            v.name,
+                            ty.name,
+                            items.join(", ")
+                        ),
+                    ));
+                }
+            }
+        }
+        for (vr, x) in vrs.iter().zip(values) {
+            let v = self.lookup(NAME, *vr, Family::Integer)?;
+            if let Access::Enumeration { set, .. } = v.access {
+                set(&mut self.sim.engine, *x);
+            }
+            self.sim.params_dirty |= v.causality == Causality::Parameter;
+        }
+        Ok(())
+    }
+
+    /// String: the FMU has none; any value reference is unknown.
     pub fn no_such_type(&self, f: Func, name: &str, vrs: &[u32]) -> R {
         self.check(f, name)?;
         match vrs.first() {
@@ -390,7 +439,7 @@ impl Instance {
         const NAME: &str = "fmi2SetReal";
         self.check(Func::SetReal, NAME)?;
         for (vr, x) in vrs.iter().zip(values) {
-            let v = self.lookup(NAME, *vr, true)?;
+            let v = self.lookup(NAME, *vr, Family::Real)?;
             self.settable(NAME, v)?;
             let (lo, hi) = v.range();
             if admit(*x, lo, hi).is_none() {
@@ -407,7 +456,7 @@ impl Instance {
             }
         }
         for (vr, x) in vrs.iter().zip(values) {
-            let v = self.lookup(NAME, *vr, true)?;
+            let v = self.lookup(NAME, *vr, Family::Real)?;
             let (lo, hi) = v.range();
             if let (Access::Real { set: Some(set), .. }, Some(x)) = (v.access, admit(*x, lo, hi)) {
                 set(&mut self.sim.engine, v.index, x);
@@ -421,11 +470,11 @@ impl Instance {
         const NAME: &str = "fmi2SetBoolean";
         self.check(Func::SetOther, NAME)?;
         for vr in vrs {
-            let v = self.lookup(NAME, *vr, false)?;
+            let v = self.lookup(NAME, *vr, Family::Boolean)?;
             self.settable(NAME, v)?;
         }
         for (vr, x) in vrs.iter().zip(values) {
-            let v = self.lookup(NAME, *vr, false)?;
+            let v = self.lookup(NAME, *vr, Family::Boolean)?;
             if let Access::Boolean { set: Some(set), .. } = v.access {
                 set(&mut self.sim.engine, v.index, *x != FMI2_FALSE);
             }
@@ -471,7 +520,7 @@ impl Instance {
     fn check_outputs(&mut self, name: &str) -> R {
         let bad = table().variables().iter().find(|v| match v.access {
             Access::Real { get, .. } => !get(&self.sim.engine, v.index).is_finite(),
-            Access::Boolean { .. } => false,
+            Access::Boolean { .. } | Access::Enumeration { .. } => false,
         });
         if let Some(v) = bad {
             self.sim.mode = Mode::Error;

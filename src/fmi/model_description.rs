@@ -2,7 +2,7 @@
 
 use super::logger::CATEGORIES;
 use super::units::{Quantity, ALL_QUANTITIES};
-use super::variables::{table, Causality, Table, Variable};
+use super::variables::{enum_types, table, Access, Causality, Table, Variable};
 use super::{guid, MODEL_IDENTIFIER};
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
@@ -179,6 +179,20 @@ fn write_types(w: &mut W, quantities: &[Quantity]) -> io::Result<()> {
         empty(w, "Real", &attrs)?;
         end(w, "SimpleType")?;
     }
+    for ty in enum_types() {
+        start(w, "SimpleType", &[("name", s(ty.name))])?;
+        start(w, "Enumeration", &[])?;
+        for &(name, value, description) in ty.items {
+            let attrs = [
+                ("name", s(name)),
+                ("value", s(value)),
+                ("description", s(description)),
+            ];
+            empty(w, "Item", &attrs)?;
+        }
+        end(w, "Enumeration")?;
+        end(w, "SimpleType")?;
+    }
     end(w, "TypeDefinitions")
 }
 
@@ -212,6 +226,11 @@ fn write_variable(w: &mut W, v: &Variable) -> io::Result<()> {
         }
         if let Some(hi) = hi {
             attrs.push(("max", s(hi)));
+        }
+    } else if let Access::Enumeration { ty, .. } = v.access {
+        attrs.push(("declaredType", s(ty.name)));
+        if let Some(x) = v.start {
+            attrs.push(("start", s(x as i32)));
         }
     } else if let Some(x) = v.start {
         attrs.push(("start", s(x != 0.0)));

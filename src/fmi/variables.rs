@@ -11,12 +11,9 @@
 //! Value reference blocks: 1..=9 inputs, 10..=49 parameters, 100..=199 Real outputs,
 //! 200..=249 Boolean outputs, 1000 + 100*k + i the k-th per-cylinder quantity of cylinder i.
 //!
-//! Coded parameters: `cylinderModel` and `cylinderCoupling` choose among named options. The
-//! FMU has no Integer or Enumeration dispatch (fmi2Get/SetInteger are not wired), so they are
-//! Real parameters holding an integer code, listed in [`CODED`] and in their descriptions:
-//! `cylinderModel` 0 = crankAngle (default), 1 = surrogate (needs resources/pressure.mdnn),
-//! 2 = meanValue; `cylinderCoupling` 0 = open (default),
-//! 1 = closed. A value is rounded to the nearest code.
+//! Choices among named options (`cylinderModel`, `cylinderCoupling`) are Enumeration
+//! parameters with their own [`EnumType`], read and written through fmi2Get/SetInteger as
+//! FMI 2.0 asks; a value that is none of the items is refused.
 
 use super::units::Quantity;
 use crate::engine_cylinders::{CylinderCoupling, CylinderModel, CylinderQuantity};
@@ -47,6 +44,43 @@ pub type RealGet = fn(&Engine, usize) -> f64;
 pub type RealSet = fn(&mut Engine, usize, f64);
 pub type BoolGet = fn(&Engine, usize) -> bool;
 pub type BoolSet = fn(&mut Engine, usize, bool);
+pub type EnumGet = fn(&Engine) -> i32;
+pub type EnumSet = fn(&mut Engine, i32);
+
+/// An Enumeration type of the model description: its items with their values and meaning.
+#[derive(Debug)]
+pub struct EnumType {
+    pub name: &'static str,
+    pub items: &'static [(&'static str, i32, &'static str)],
+}
+
+impl EnumType {
+    pub fn has(&self, value: i32) -> bool {
+        self.items.iter().any(|&(_, v, _)| v == value)
+    }
+
+    pub fn item_name(&self, value: i32) -> Option<&'static str> {
+        self.items.iter().find(|i| i.1 == value).map(|i| i.0)
+    }
+}
+
+/// Which fmi2Get/Set family serves a variable (Enumerations go through Integer).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Family {
+    Real,
+    Integer,
+    Boolean,
+}
+
+impl Family {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Family::Real => "Real",
+            Family::Integer => "Integer",
+            Family::Boolean => "Boolean",
+        }
+    }
+}
 
 /// How a variable reaches the engine; the `usize` is [`Variable::index`] (0 for scalars).
 #[derive(Clone, Copy)]
@@ -60,6 +94,11 @@ pub enum Access {
     Boolean {
         get: BoolGet,
         set: Option<BoolSet>,
+    },
+    Enumeration {
+        get: EnumGet,
+        set: EnumSet,
+        ty: &'static EnumType,
     },
 }
 
@@ -85,11 +124,21 @@ impl Variable {
         matches!(self.access, Access::Real { .. })
     }
 
+    /// The element name in the model description.
     pub fn type_name(&self) -> &'static str {
-        if self.is_real() {
-            "Real"
-        } else {
-            "Boolean"
+        match self.access {
+            Access::Real { .. } => "Real",
+            Access::Boolean { .. } => "Boolean",
+            Access::Enumeration { .. } => "Enumeration",
+        }
+    }
+
+    /// The fmi2Get/Set functions that serve it.
+    pub fn family(&self) -> Family {
+        match self.access {
+            Access::Real { .. } => Family::Real,
+            Access::Boolean { .. } => Family::Boolean,
+            Access::Enumeration { .. } => Family::Integer,
         }
     }
 
@@ -113,7 +162,7 @@ impl Variable {
     pub fn range(&self) -> (Option<f64>, Option<f64>) {
         match self.access {
             Access::Real { min, max, .. } => (min, max),
-            Access::Boolean { .. } => (None, None),
+            Access::Boolean { .. } | Access::Enumeration { .. } => (None, None),
         }
     }
 }
@@ -153,8 +202,41 @@ impl Table {
     }
 }
 
-/// Real parameters that hold an integer code (see the module doc); a set value is rounded.
-pub const CODED: [&str; 2] = ["cylinderModel", "cylinderCoupling"];
+/// `cylinderModel`: which cylinder model runs (codes of [`CylinderModel`]).
+pub static CYLINDER_MODEL: EnumType = EnumType {
+    name: "CylinderModel",
+    items: &[
+        ("crankAngle", 0, "Six single-zone crank-angle cylinders"),
+        (
+            "surrogate",
+            1,
+            "Cylinder pressure from the neural network in resources/pressure.mdnn",
+        ),
+        ("meanValue", 2, "Mean value cylinders only (fastest)"),
+    ],
+};
+
+/// `cylinderCoupling`: how the crank-angle cylinders meet the mean value engine.
+pub static CYLINDER_COUPLING: EnumType = EnumType {
+    name: "CylinderCoupling",
+    items: &[
+        (
+            "open",
+            0,
+            "The mean value model drives shaft and receivers; the cylinders follow",
+        ),
+        (
+            "closed",
+            1,
+            "Cylinder torque drives the shaft, cylinder flows drive the receivers",
+        ),
+    ],
+};
+
+/// The Enumeration types the table uses, in the order the model description lists them.
+pub fn enum_types() -> [&'static EnumType; 2] {
+    [&CYLINDER_MODEL, &CYLINDER_COUPLING]
+}
 
 /// Number of cylinders the indexed names run over.
 pub const CYLINDERS: usize = 6;
@@ -334,6 +416,19 @@ fn bool_param(vr: u32, name: &str, d: &str, get: BoolGet, set: BoolSet) -> Varia
     )
 }
 
+fn enum_param(
+    vr: u32,
+    name: &str,
+    d: &str,
+    ty: &'static EnumType,
+    get: EnumGet,
+    set: EnumSet,
+) -> Variable {
+    let access = Access::Enumeration { get, set, ty };
+    let q = Quantity::Dimensionless;
+    var(vr, name, Causality::Parameter, q, None, d, access)
+}
+
 /// vr, name, quantity, display unit, description, getter.
 type OutRow = (
     u32,
@@ -479,36 +574,29 @@ fn build() -> Table {
         |e, _, v| e.params.governor_integral_time = v,
     ));
 
-    t.push(real_settable(
+    t.push(enum_param(
         16,
         "cylinderModel",
-        Parameter,
-        Dimensionless,
-        None,
-        "Cylinder model code: 0 = crankAngle (six crank-angle cylinders), 1 = surrogate \
-         (cylinder pressure from the neural network in resources/pressure.mdnn), 2 = meanValue \
-         (mean value cylinders only, fastest)",
-        (0.0, 2.0),
-        |e, _| e.params.cylinder_model.code() as f64,
-        |e, _, v| {
-            if let Some(m) = CylinderModel::from_code(v.round().clamp(0.0, 2.0) as u64) {
+        "Cylinder model: crankAngle (six crank-angle cylinders), surrogate (cylinder pressure \
+         from the neural network), meanValue (mean value cylinders only, fastest)",
+        &CYLINDER_MODEL,
+        |e| e.params.cylinder_model.code() as i32,
+        |e, v| {
+            if let Some(m) = u64::try_from(v).ok().and_then(CylinderModel::from_code) {
                 e.params.cylinder_model = m;
             }
         },
     ));
-    t.push(real_settable(
+    t.push(enum_param(
         17,
         "cylinderCoupling",
-        Parameter,
-        Dimensionless,
-        None,
-        "Crank-angle cylinder coupling code: 0 = open (mean value model drives shaft and \
-         receivers, cylinders follow), 1 = closed (cylinder torque drives the shaft, cylinder \
-         flows drive the receivers)",
-        (0.0, 1.0),
-        |e, _| e.params.cylinder_coupling.code() as f64,
-        |e, _, v| {
-            if let Some(c) = CylinderCoupling::from_code(v.round().clamp(0.0, 1.0) as u64) {
+        "Crank-angle cylinder coupling: open (mean value model drives shaft and receivers, \
+         cylinders follow), closed (cylinder torque drives the shaft, cylinder flows drive \
+         the receivers)",
+        &CYLINDER_COUPLING,
+        |e| e.params.cylinder_coupling.code() as i32,
+        |e, v| {
+            if let Some(c) = u64::try_from(v).ok().and_then(CylinderCoupling::from_code) {
                 e.params.cylinder_coupling = c;
             }
         },
@@ -775,6 +863,7 @@ fn finish(mut t: Table) -> Table {
             v.start = Some(match v.access {
                 Access::Real { get, .. } => get(&engine, v.index),
                 Access::Boolean { get, .. } => f64::from(u8::from(get(&engine, v.index))),
+                Access::Enumeration { get, .. } => f64::from(get(&engine)),
             });
         }
         t.by_vr.insert(v.vr, i);
@@ -828,16 +917,12 @@ mod tests {
                 } => {
                     let x = lo + 0.37 * (hi - lo);
                     set(&mut e, v.index, x);
-                    // coded parameters round to the nearest code
-                    let want = if CODED.contains(&v.name.as_str()) {
-                        x.round()
-                    } else {
-                        x
-                    };
-                    assert_eq!(get(&e, v.index), want, "{}", v.name);
-                    if CODED.contains(&v.name.as_str()) {
-                        set(&mut e, v.index, hi);
-                        assert_eq!(get(&e, v.index), hi, "{}", v.name);
+                    assert_eq!(get(&e, v.index), x, "{}", v.name);
+                }
+                Access::Enumeration { get, set, ty } => {
+                    for &(item, value, _) in ty.items {
+                        set(&mut e, value);
+                        assert_eq!(get(&e), value, "{} = {item}", v.name);
                     }
                 }
                 Access::Boolean {
@@ -876,7 +961,7 @@ mod tests {
             assert_eq!(t.by_vr(v.vr).unwrap().name, v.name);
             match v.access {
                 Access::Real { get, .. } => assert_eq!(get(&e, v.index), i as f64),
-                Access::Boolean { .. } => panic!("Real expected"),
+                _ => panic!("Real expected"),
             }
         }
     }
@@ -886,8 +971,7 @@ mod tests {
     #[test]
     fn parameter_ranges_are_the_engines() {
         for v in table().variables() {
-            // Coded parameters are rounded to their nearest code, not range-checked.
-            if v.causality != Causality::Parameter || CODED.contains(&v.name.as_str()) {
+            if v.causality != Causality::Parameter {
                 continue;
             }
             if let Access::Real {

@@ -319,6 +319,16 @@ impl Inst {
         assert_eq!(vrs.len(), v.len());
         unsafe { (api().set_real)(self.c, vrs.as_ptr(), vrs.len(), v.as_ptr()) }
     }
+    pub fn set_int(&self, vrs: &[Vr], v: &[c_int]) -> c_int {
+        assert_eq!(vrs.len(), v.len());
+        unsafe { (api().set_integer)(self.c, vrs.as_ptr(), vrs.len(), v.as_ptr()) }
+    }
+    pub fn int(&self, name: &str) -> c_int {
+        let mut out = -1;
+        let s = unsafe { (api().get_integer)(self.c, &vr(name), 1, &mut out) };
+        assert_eq!(s, OK, "get {name}");
+        out
+    }
     pub fn set_bool(&self, vrs: &[Vr], v: &[c_int]) -> c_int {
         unsafe { (api().set_boolean)(self.c, vrs.as_ptr(), vrs.len(), v.as_ptr()) }
     }
