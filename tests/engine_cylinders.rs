@@ -462,3 +462,36 @@ fn closed_coupling_survives_load_rejection_fuel_cut_and_standstill() {
     assert!(peak < 1.15 * 105.0 * RPM && (tripped || peak < 1.07 * 105.0 * RPM));
     assert!(n_end < 1.0);
 }
+
+/// Off the propeller law, where the delivery law (1) was not fitted: 10 % more and less load
+/// torque than the propeller's at the same governor setpoint. The couplings drift apart there
+/// (printed, for the README); the bound guards against regressions, not the physics.
+#[test]
+fn open_and_closed_coupling_off_the_propeller_law() {
+    for (rpm, extra) in [(83.3, 0.1), (95.5, 0.1), (95.5, -0.1)] {
+        let means: Vec<(f64, f64)> = [CylinderCoupling::Open, CylinderCoupling::Closed]
+            .into_iter()
+            .map(|c| {
+                let mut e = engine(rpm, c);
+                e.inputs.fuel_index = 1.1;
+                e.inputs.load_torque = extra * e.outputs().load_torque_total;
+                e.step(60.0);
+                let k = 1000;
+                let mut ps = 0.0;
+                for _ in 0..k {
+                    e.step(0.002);
+                    ps += e.outputs().scavenge_pressure / k as f64;
+                }
+                (ps, e.cylinder_mean(Q::PeakPressure))
+            })
+            .collect();
+        let (d_ps, d_pm) = (means[1].0 / means[0].0 - 1.0, means[1].1 / means[0].1 - 1.0);
+        println!(
+            "{rpm} rpm, {:+.0} % load torque: closed against open p_scav {:+.2} %, p_max {:+.2} %",
+            extra * 100.0,
+            d_ps * 100.0,
+            d_pm * 100.0
+        );
+        assert!(d_ps.abs() < 0.05 && d_pm.abs() < 0.05);
+    }
+}
