@@ -140,7 +140,7 @@ fn halving_the_crank_step_changes_pmax_by_less_than_0_2_percent() {
 
 #[test]
 fn open_and_closed_coupling_agree_in_steady_state() {
-    for &(rpm, _, _) in MEASURED.iter().rev() {
+    for &(rpm, pm, pc) in MEASURED.iter().rev() {
         let open = settled_open(rpm);
         let mut closed = engine(rpm, CylinderCoupling::Closed);
         // the bank needs a little more rack than the MVEM at MCR: leave the governor headroom
@@ -184,6 +184,20 @@ fn open_and_closed_coupling_agree_in_steady_state() {
             assert!((b / a - 1.0).abs() < 0.02, "{name}: open {a}, closed {b}");
         }
         assert!(n_max > n_min, "closed coupling shows no speed ripple");
+        // Table 2 holds in closed coupling too
+        let (p_max, p_comp) = (
+            closed.cylinder_mean(Q::PeakPressure),
+            closed.cylinder_mean(Q::CompressionPressure),
+        );
+        let (e1, e2) = (p_max / pm - 1.0, p_comp / pc - 1.0);
+        println!(
+            "  Table 2, closed: p_max {:.2} MPa ({:+.2} %), p_comp {:.2} MPa ({:+.2} %)",
+            p_max / 1e6,
+            e1 * 100.0,
+            p_comp / 1e6,
+            e2 * 100.0
+        );
+        assert!(e1.abs() < 0.02 && e2.abs() < 0.02);
     }
 }
 
