@@ -9,13 +9,46 @@
 //! at part load to ~25 1/s at dead slow (turbine near pi_t = 1), so |lambda h| <= 1.25
 //! against RK4's stability limit of 2.78.
 //! Against a 10x finer step the error of a hard manoeuvre is < 0.01 rpm, < 30 Pa, < 0.05 K
-//! (test `sub_step_is_accurate`), far below the model's own error, and the derivative (about
-//! ten transcendental calls, no allocation) costs ~0.2 us, i.e. > 50 000 x real time on one
-//! core. A shorter `dt` than the sub-step is taken as one RK4 step of that length; a longer
-//! one as whole sub-steps plus one shorter remainder. Discrete states (blower hysteresis,
-//! overspeed trip) switch between sub-steps, never inside one, so the derivative within a
-//! sub-step is a continuous function. The crank-angle cylinders run around each sub-step
-//! (engine_cylinders.rs: open and closed coupling, or not at all in mean value mode).
+//! (test `sub_step_is_accurate`), far below the model's own error. Discrete states (blower
+//! hysteresis, overspeed trip) switch between sub-steps, so the derivative within a sub-step
+//! is a continuous function; the overspeed trip is the exception: a sub-step in which the
+//! speed crosses the trip speed is taken in two at the crossing, the fuel cut from there.
+//! The crank-angle cylinders run around each sub-step (engine_cylinders.rs: open and closed
+//! coupling, or not at all in mean value mode).
+//!
+//! # The integration grid
+//!
+//! The sub-steps lie on a grid of their own, independent of the communication step: grid
+//! points at `t_r + k SUB_STEP` from the time `t_r` of the last (re)initialisation. `step(dt)`
+//! takes whole sub-steps from grid point to grid point; a communication point between two grid
+//! points t0 < t < t1 is served by a look-ahead: the sub-step t0 -> t1 is taken once (with the
+//! cylinders, whose traces are kept), and every communication point inside it reads
+//! - the states by cubic Hermite interpolation between their values and derivatives at t0 and
+//!   t1 (in closed coupling the shaft speed and crank angle from the shaft steps themselves,
+//!   which carry the speed ripple);
+//! - the algebraic outputs (torques, flows, efficiencies, ...) linearly between t0 and t1;
+//! - the switches (blower, surge, overspeed trip) as they were at t0;
+//! - the cylinders (pressure, temperature, tangential force) linearly between the ends of
+//!   their crank-angle steps, and the last cycle's figures as they were until the cycle ended.
+//!
+//! Inputs are sampled at the grid points: the look-ahead t0 -> t1 is taken with the inputs as
+//! they are at the first call that needs it, i.e. as set at the last communication point at or
+//! before t0. An input changed between grid points acts from the next grid point: a zero-order
+//! hold of up to one sub-step (50 ms). That suits setpoint and fuel-index steps (a delay of
+//! < 50 ms against a governor and turbocharger reacting in seconds) and a propeller model
+//! coupled at 2 ms (its torque sampled at 20 Hz; the shaft's time constant is seconds).
+//! Measured against the reference scheme `step_exact` (an RK4 step ending at every
+//! communication point, inputs read at every call) at 2 ms communication steps (test
+//! `interpolation_error_against_the_exact_scheme`): the paper's setpoint manoeuvre differs by
+//! 0.013 rpm, 4 Pa of scavenge pressure, 0.22 K of exhaust receiver temperature, and brake
+//! power by 2.4 % of MCR for the 50 ms after each setpoint step (the hold); a load torque
+//! step followed by a +-5 % ripple at 1.75 Hz fed every 2 ms differs by 0.14 rpm, 281 Pa,
+//! 3.5 K and 1.9 % of MCR power. With constant inputs the states at the grid points do not
+//! depend on the communication step at all, bit for bit (test
+//! `grid_points_do_not_depend_on_the_communication_step`). The look-ahead is part of the
+//! engine's state (snapshots restore it bit for bit). Cost: four derivative evaluations per
+//! sub-step and a few dozen multiplications per communication point, where stepping to each
+//! communication point cost five evaluations per call (25 x more at 2 ms).
 
 use crate::params::*;
 use crate::snapshot::{Slots, Snapshot};
@@ -255,6 +288,64 @@ pub struct Engine {
     pub(crate) cyl: crate::engine_cylinders::EngineCylinders,
     /// The pressure surrogate's weights and figures (engine_surrogate.rs).
     pub(crate) sur: crate::engine_surrogate::SurrogateCylinders,
+    /// The integration grid and its look-ahead (see the module doc).
+    grid: Grid,
+}
+
+/// The integration grid: grid points at `origin + k SUB_STEP`. Between a grid point t0 and the
+/// next, t1, the look-ahead holds the states, their derivatives and the outputs at both ends;
+/// `Engine::x` and `Engine::outputs` then hold the values interpolated to the engine's time.
+/// Without a look-ahead the engine is at t0 and `Engine::x` is the integration state there.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Grid {
+    origin: f64,
+    k: u64,
+    /// The sub-step from t0 to t1 has been taken (`x1`, `d1`, `out1` and the cylinders are at
+    /// t1).
+    pub(crate) ahead: bool,
+    x0: State,
+    d0: State,
+    out0: Outputs,
+    x1: State,
+    d1: State,
+    out1: Outputs,
+    /// `d1` may serve as the next look-ahead's first stage if the inputs and parameters are
+    /// still those it was computed with.
+    reusable: bool,
+    inputs1: Inputs,
+    params1: EngineParams,
+}
+
+/// Two times closer than this are the same grid point, s: absorbs the rounding of a time
+/// summed from communication steps (1e6 steps of 2 ms drift by < 1e-9 s).
+const GRID_TOL: f64 = 1e-7;
+
+impl Grid {
+    fn t0(&self) -> f64 {
+        self.origin + self.k as f64 * SUB_STEP
+    }
+    fn t1(&self) -> f64 {
+        self.origin + (self.k + 1) as f64 * SUB_STEP
+    }
+}
+
+impl Snapshot for Grid {
+    fn visit(&mut self, s: &mut dyn Slots) {
+        self.origin.visit(s);
+        s.u64(&mut self.k);
+        self.ahead.visit(s);
+        self.x0.visit(s);
+        self.d0.visit(s);
+        self.out0.visit(s);
+        self.x1.visit(s);
+        self.d1.visit(s);
+        self.out1.visit(s);
+        self.reusable.visit(s);
+        self.inputs1.fuel_index.visit(s);
+        self.inputs1.load_torque.visit(s);
+        self.inputs1.speed_setpoint.visit(s);
+        self.params1.visit(s);
+    }
 }
 
 impl Engine {
@@ -286,6 +377,7 @@ impl Engine {
         e.warm_cylinders();
         e.refresh_outputs();
         e.set_surrogate_weights(self.surrogate_weights());
+        e.rebase_grid();
         *self = e;
     }
 
@@ -300,26 +392,170 @@ impl Engine {
             outputs: Outputs::default(),
             cyl: Default::default(),
             sur: Default::default(),
+            grid: Grid::default(),
         }
     }
 
-    /// Advance by `dt` seconds (any dt > 0) with fixed internal sub-steps of `SUB_STEP` plus a
-    /// shorter remainder.
+    /// Advance by `dt` seconds (any dt > 0). The model advances on its own grid of whole
+    /// sub-steps of `SUB_STEP` (inputs sampled at each grid point); a time between grid points
+    /// reports values interpolated inside the grid interval (see the module doc).
     pub fn step(&mut self, dt: f64) {
         if dt.is_nan() || dt <= 0.0 || dt.is_infinite() {
             return;
         }
+        let t_end = self.time + dt;
+        loop {
+            if t_end < self.grid.t1() - GRID_TOL {
+                if t_end <= self.grid.t0() + GRID_TOL {
+                    // still at the grid point (a step shorter than the tolerance)
+                    break;
+                }
+                if !self.grid.ahead {
+                    self.look_ahead();
+                }
+                let s = (t_end - self.grid.t0()) / SUB_STEP;
+                self.interpolate(s);
+                break;
+            }
+            if !self.grid.ahead {
+                self.look_ahead();
+            }
+            self.arrive();
+        }
+        self.time = t_end;
+    }
+
+    /// The reference scheme (the engine's stepping before the integration grid): RK4 sub-steps
+    /// of `SUB_STEP` plus one shorter remainder ending exactly at the communication point, the
+    /// outputs refreshed there, inputs sampled at each call. It costs up to 25 x more at short
+    /// steps and serves to measure the grid's interpolation. Called mid grid interval it
+    /// restarts the grid from the interpolated state (the crank-angle cylinders stay where the
+    /// look-ahead left them).
+    pub fn step_exact(&mut self, dt: f64) {
+        if dt.is_nan() || dt <= 0.0 || dt.is_infinite() {
+            return;
+        }
+        self.rebase_grid();
         let whole = (dt / SUB_STEP).floor();
         let n = whole as u64;
         let rest = dt - whole * SUB_STEP;
         for _ in 0..n {
-            self.coupled_sub_step(SUB_STEP);
+            self.coupled_sub_step(SUB_STEP, false, None);
         }
         if rest > 1e-12 {
-            self.coupled_sub_step(rest);
+            self.coupled_sub_step(rest, false, None);
         }
         self.time += dt;
         self.refresh_outputs();
+        self.rebase_grid();
+    }
+
+    /// Make the engine's present time a grid point, its present state the integration state
+    /// (after a settle, a reinitialization or the reference scheme).
+    pub(crate) fn rebase_grid(&mut self) {
+        self.grid.ahead = false;
+        self.grid.reusable = false;
+        self.grid.origin = self.time;
+        self.grid.k = 0;
+        self.cyl.end_trace();
+    }
+
+    /// Take the sub-step from the grid point t0 to t1 with the inputs as they are now; keep
+    /// both ends for the interpolation. The outputs at t0 are those of the new inputs (the
+    /// derivatives at t0 are RK4's first stage: unchanged inputs and parameters reuse the
+    /// ones computed at the end of the last look-ahead).
+    fn look_ahead(&mut self) {
+        let g = &self.grid;
+        let reuse = g.reusable && g.inputs1 == self.inputs && g.params1 == self.params;
+        let start = if reuse {
+            self.grid.d1
+        } else {
+            self.refresh_outputs()
+        };
+        let x0 = self.x;
+        let out0 = self.outputs;
+        let d0 = self.coupled_sub_step(SUB_STEP, true, Some(start));
+        let d1 = self.refresh_outputs();
+        let g = &mut self.grid;
+        g.x0 = x0;
+        g.d0 = d0;
+        g.out0 = out0;
+        g.x1 = self.x;
+        g.d1 = d1;
+        g.out1 = self.outputs;
+        g.ahead = true;
+        g.reusable = true;
+        g.inputs1 = self.inputs;
+        g.params1.clone_from(&self.params);
+    }
+
+    /// Move to the end of the look-ahead: t1 becomes the grid point.
+    fn arrive(&mut self) {
+        let g = &mut self.grid;
+        g.ahead = false;
+        g.k += 1;
+        self.x = g.x1;
+        self.outputs = g.out1;
+        self.cyl.end_trace();
+    }
+
+    /// The state and outputs at the fraction `s` (0..1) of the grid interval: the states by
+    /// cubic Hermite interpolation between the ends (their values and derivatives), the
+    /// algebraic outputs linearly; switches keep their value from the interval's start.
+    fn interpolate(&mut self, s: f64) {
+        let g = &self.grid;
+        let h = SUB_STEP;
+        let (h00, h10, h01, h11) = hermite(s);
+        let herm =
+            |a: f64, da: f64, b: f64, db: f64| h00 * a + h10 * h * da + h01 * b + h11 * h * db;
+        let (a, b) = (&g.x0, &g.x1);
+        let (da, db) = (&g.d0, &g.d1);
+        let dtheta = (b.theta - a.theta).rem_euclid(2.0 * PI);
+        let mut x = State {
+            omega: herm(a.omega, da.omega, b.omega, db.omega),
+            theta: herm(a.theta, da.theta, a.theta + dtheta, db.theta),
+            omega_tc: herm(a.omega_tc, da.omega_tc, b.omega_tc, db.omega_tc),
+            p_im: herm(a.p_im, da.p_im, b.p_im, db.p_im),
+            t_im: herm(a.t_im, da.t_im, b.t_im, db.t_im),
+            p_em: herm(a.p_em, da.p_em, b.p_em, db.p_em),
+            t_em: herm(a.t_em, da.t_em, b.t_em, db.t_em),
+            gov_integral: herm(
+                a.gov_integral,
+                da.gov_integral,
+                b.gov_integral,
+                db.gov_integral,
+            ),
+        };
+        // closed coupling: the shaft ran in crank angle; its speed and angle come from there
+        if let Some((omega, angle)) = self.cyl.shaft_at(s * h) {
+            x.omega = omega;
+            x.theta = a.theta + angle;
+        }
+        x.guard();
+        let mut o = lerp_outputs(&g.out0, &g.out1, s);
+        o.shaft_speed = x.omega;
+        o.crank_angle = x.theta;
+        o.turbocharger_speed = x.omega_tc;
+        o.scavenge_pressure = x.p_im;
+        o.scavenge_temperature = x.t_im;
+        o.exhaust_receiver_pressure = x.p_em;
+        o.exhaust_receiver_temperature = x.t_em;
+        o.brake_power = o.brake_torque * x.omega;
+        o.indicated_power = o.indicated_torque * x.omega;
+        o.sfoc = if o.brake_power > 1.0e3 {
+            o.fuel_mass_flow / o.brake_power
+        } else {
+            0.0
+        };
+        o.mechanical_efficiency = if o.indicated_torque > 0.0 {
+            o.brake_torque / o.indicated_torque
+        } else {
+            0.0
+        };
+        let angle = (x.theta - a.theta).rem_euclid(2.0 * PI);
+        self.cyl.view(angle.min(dtheta));
+        self.x = x;
+        self.outputs = o;
     }
 
     pub fn time(&self) -> f64 {
@@ -336,23 +572,51 @@ impl Engine {
     }
 
     /// One RK4 sub-step of length `h`, then the discrete switches.
-    pub(crate) fn sub_step(&mut self, h: f64, mode: RackMode) {
+    pub(crate) fn sub_step(&mut self, h: f64, mode: RackMode) -> State {
+        self.sub_step_from(h, mode, None)
+    }
+
+    /// `sub_step` with RK4's first stage `k1` when it is known (the derivatives at the state).
+    pub(crate) fn sub_step_from(&mut self, h: f64, mode: RackMode, k1: Option<State>) -> State {
         let x0 = self.x;
-        let (k1, _) = self.derivatives(&x0, mode);
+        let (k1, x) = self.rk4(&x0, h, mode, k1);
+        let demand = finite_or(self.inputs.fuel_index, 0.0);
+        let trips = !self.overspeed_trip && governor::overspeed(false, x.omega, demand);
+        if trips && mode == RackMode::Normal && x.omega > x0.omega && x0.omega <= OVERSPEED_TRIP {
+            // The trip is an event inside the sub-step: take the sub-step in two at the
+            // crossing (speed linear over the sub-step), the fuel cut from there, so that the
+            // overshoot does not depend on the sub-step length.
+            let s = ((OVERSPEED_TRIP - x0.omega) / (x.omega - x0.omega)).clamp(0.0, 1.0);
+            let (_, xa) = self.rk4(&x0, s * h, mode, Some(k1));
+            self.x = xa;
+            self.overspeed_trip = true;
+            let (_, xb) = self.rk4(&xa, (1.0 - s) * h, mode, None);
+            self.x = xb;
+        } else {
+            self.x = x;
+        }
+        let x = self.x;
+        let p_a = finite_or(self.params.ambient_pressure, 1.0e5).clamp(0.5e5, 1.5e5);
+        self.blower_on = blower::switch(self.blower_on, x.p_im, p_a, x.omega);
+        self.overspeed_trip = governor::overspeed(self.overspeed_trip, x.omega, demand);
+        k1
+    }
+
+    /// One classical RK4 step of `h` from `x0` (guarded); `k1`: the first stage if known.
+    /// Returns (first stage, end state).
+    #[inline]
+    fn rk4(&self, x0: &State, h: f64, mode: RackMode, k1: Option<State>) -> (State, State) {
+        let k1 = k1.unwrap_or_else(|| self.derivatives(x0, mode).0);
         let (k2, _) = self.derivatives(&x0.axpy(0.5 * h, &k1), mode);
         let (k3, _) = self.derivatives(&x0.axpy(0.5 * h, &k2), mode);
         let (k4, _) = self.derivatives(&x0.axpy(h, &k3), mode);
-        let mut x = x0;
+        let mut x = *x0;
         x = x.axpy(h / 6.0, &k1);
         x = x.axpy(h / 3.0, &k2);
         x = x.axpy(h / 3.0, &k3);
         x = x.axpy(h / 6.0, &k4);
         x.guard();
-        self.x = x;
-        let p_a = finite_or(self.params.ambient_pressure, 1.0e5).clamp(0.5e5, 1.5e5);
-        self.blower_on = blower::switch(self.blower_on, x.p_im, p_a, x.omega);
-        let demand = finite_or(self.inputs.fuel_index, 0.0);
-        self.overspeed_trip = governor::overspeed(self.overspeed_trip, x.omega, demand);
+        (k1, x)
     }
 
     /// Sanitised inputs: non-finite values fall back to safe ones, torque magnitude bounded.
@@ -525,10 +789,11 @@ impl Engine {
         (d, aux)
     }
 
-    /// Recompute the outputs from the current state.
-    pub(crate) fn refresh_outputs(&mut self) {
-        let (_, a) = self.derivatives(&self.x, RackMode::Normal);
+    /// Recompute the outputs from the current state; returns the derivatives there.
+    pub(crate) fn refresh_outputs(&mut self) -> State {
+        let (d, a) = self.derivatives(&self.x, RackMode::Normal);
         self.write_outputs(&a);
+        d
     }
 
     pub(crate) fn write_outputs(&mut self, a: &Aux) {
@@ -583,7 +848,29 @@ impl Engine {
         };
     }
 
+    /// Whether the integration grid is consistent with the engine's time; the look-ahead's
+    /// states, when there is one.
+    pub(crate) fn grid_check(&self) -> Result<Option<[&State; 2]>, String> {
+        let g = &self.grid;
+        let (t0, t1) = (g.t0(), g.t1());
+        let at = if g.ahead { t0 } else { t0 - GRID_TOL };
+        if !(at <= self.time + GRID_TOL && self.time <= t1 + GRID_TOL) {
+            return Err(format!(
+                "time {} is outside the integration grid's interval {t0}..{t1}",
+                self.time
+            ));
+        }
+        Ok(g.ahead.then_some([&g.x0, &g.x1]))
+    }
+
+    /// The integration state inside a sub-step (no rebase).
+    pub(crate) fn integration_state_mut(&mut self) -> &mut State {
+        &mut self.x
+    }
+
+    /// The state to change in place: the present time becomes a grid point.
     pub(crate) fn state_mut(&mut self) -> &mut State {
+        self.rebase_grid();
         &mut self.x
     }
 
@@ -594,6 +881,66 @@ impl Engine {
     pub(crate) fn set_trip(&mut self, on: bool) {
         self.overspeed_trip = on;
     }
+}
+
+/// Cubic Hermite basis at s in [0, 1]: weights of (x0, h x0', x1, h x1').
+#[inline]
+fn hermite(s: f64) -> (f64, f64, f64, f64) {
+    let s2 = s * s;
+    let s3 = s2 * s;
+    (
+        2.0 * s3 - 3.0 * s2 + 1.0,
+        s3 - 2.0 * s2 + s,
+        -2.0 * s3 + 3.0 * s2,
+        s3 - s2,
+    )
+}
+
+/// Every real output linearly between `a` and `b`; the switches as in `a`.
+fn lerp_outputs(a: &Outputs, b: &Outputs, s: f64) -> Outputs {
+    let l = |x: f64, y: f64| x + s * (y - x);
+    macro_rules! lerp {
+        ($($f:ident),*) => {
+            Outputs { $($f: l(a.$f, b.$f),)* ..*a }
+        };
+    }
+    lerp!(
+        shaft_speed,
+        brake_torque,
+        brake_power,
+        indicated_power,
+        indicated_torque,
+        friction_torque,
+        load_torque_total,
+        bmep,
+        fuel_mass_flow,
+        fuel_per_cycle,
+        sfoc,
+        fuel_index_actual,
+        scavenge_pressure,
+        scavenge_temperature,
+        exhaust_receiver_pressure,
+        exhaust_receiver_temperature,
+        turbine_outlet_temperature,
+        turbocharger_speed,
+        compressor_pressure_ratio,
+        compressor_mass_flow,
+        compressor_efficiency,
+        turbine_mass_flow,
+        cylinder_air_flow,
+        excess_air_ratio,
+        indicated_efficiency,
+        crank_angle,
+        exhaust_gas_flow,
+        cylinder_exhaust_temperature,
+        compressor_outlet_temperature,
+        intercooler_outlet_temperature,
+        intercooler_pressure_drop,
+        turbine_efficiency,
+        turbine_expansion_ratio,
+        blower_pressure_rise,
+        mechanical_efficiency
+    )
 }
 
 impl Snapshot for Engine {
@@ -609,6 +956,7 @@ impl Snapshot for Engine {
         self.outputs.visit(s);
         self.cyl.visit(s);
         self.sur.visit(s);
+        self.grid.visit(s);
     }
 }
 

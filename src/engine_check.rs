@@ -3,6 +3,7 @@
 //! (an FMU state from an importer) passes this before it is used: a finite but absurd value
 //! (a cylinder at a crank angle of -1e125 rad) would otherwise stall the integrator.
 
+use crate::engine::State;
 use crate::params::{MCR_SPEED, TC_SPEED_REF};
 use crate::Engine;
 use std::f64::consts::PI;
@@ -35,16 +36,49 @@ impl Engine {
     pub fn validate(&self) -> Result<(), String> {
         self.params.validate()?;
         self.surrogate_ready()?;
-        let x = self.state();
-        within("shaft speed", x.omega, (0.0, SPEED_MAX))?;
-        within("crank angle", x.theta, (0.0, 2.0 * PI))?;
-        within("turbocharger speed", x.omega_tc, (0.0, TC_SPEED_MAX))?;
-        within("scavenge pressure", x.p_im, PRESSURE)?;
-        within("exhaust receiver pressure", x.p_em, PRESSURE)?;
-        within("scavenge temperature", x.t_im, TEMPERATURE)?;
-        within("exhaust receiver temperature", x.t_em, TEMPERATURE)?;
+        check_state(self.state())?;
+        // the look-ahead of the integration grid: both ends, and the cylinders' traces
+        if let Some(ends) = self.grid_check()? {
+            for x in ends {
+                check_state(x)?;
+            }
+        }
+        self.cylinders().traces_check()?;
         for i in 0..6 {
             self.cylinders().bank().cylinder(i).check()?;
+        }
+        Ok(())
+    }
+}
+
+fn check_state(x: &State) -> Result<(), String> {
+    within("shaft speed", x.omega, (0.0, SPEED_MAX))?;
+    within("crank angle", x.theta, (0.0, 2.0 * PI))?;
+    within("turbocharger speed", x.omega_tc, (0.0, TC_SPEED_MAX))?;
+    within("scavenge pressure", x.p_im, PRESSURE)?;
+    within("exhaust receiver pressure", x.p_em, PRESSURE)?;
+    within("scavenge temperature", x.t_im, TEMPERATURE)?;
+    within("exhaust receiver temperature", x.t_em, TEMPERATURE)?;
+    Ok(())
+}
+
+impl crate::engine_cylinders::EngineCylinders {
+    /// The traces of a look-ahead lie within one grid interval's crank angle.
+    fn traces_check(&self) -> Result<(), String> {
+        let t = &self.traces;
+        if !t.active {
+            return Ok(());
+        }
+        within("trace view angle", t.view, (0.0, 2.0 * PI))?;
+        for c in &t.cyl {
+            within("trace end angle", c.end(), (0.0, 2.0 * PI))?;
+            for (&p, &temp) in c.p.iter().zip(&c.t).take(c.n as usize) {
+                within("traced cylinder pressure", p, PRESSURE)?;
+                within("traced cylinder temperature", temp, TEMPERATURE)?;
+            }
+        }
+        for e in t.shaft.iter().take(t.shaft_n as usize) {
+            within("traced shaft speed", e[1], (0.0, SPEED_MAX))?;
         }
         Ok(())
     }

@@ -53,7 +53,7 @@
 //!
 //! Nothing here allocates per step; the state (bank and frozen means) is plain data.
 
-use crate::cylinder::{BankFlows, Boundary, CylinderBank, CylinderParams};
+use crate::cylinder::{BankFlows, Boundary, CycleResult, CylinderBank, CylinderParams, Trace};
 use crate::engine::{Engine, RackMode};
 use crate::mean_cylinder::CylinderPoint;
 use crate::params::*;
@@ -267,11 +267,75 @@ pub(crate) const RING: usize = 64;
 /// IMEP move by < 2e-3 over 5 s of running (test `warm_up_leaves_the_bank_in_its_periodic_state`).
 const WARM_REVOLUTIONS: usize = 10;
 
+/// Entries of the shaft trace: the closed coupling's shaft steps in one grid interval (at most
+/// 11 up to 2.5 x MCR speed), plus the start.
+const SHAFT_TRACE_LEN: usize = 16;
+
+/// What the cylinders did over the engine's look-ahead (one grid interval, engine.rs), so that
+/// a communication point inside it reads them where the engine's time is: each cylinder's
+/// pressure and temperature against the crank angle advanced, the closed coupling's shaft
+/// speed and angle against time, and the last cycle's figures from before a cycle that ended
+/// inside the interval but after the point read.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Traces {
+    /// A look-ahead with crank-angle cylinders holds the bank at the interval's end.
+    pub active: bool,
+    /// Crank angle advanced from the interval's start to the engine's time, rad.
+    pub view: f64,
+    pub cyl: [Trace; 6],
+    /// Shaft steps: time since the interval's start (s), speed at its end (rad/s), crank angle
+    /// advanced (rad); `shaft_n` = 0 when the shaft was not run in crank angle.
+    pub shaft_n: u64,
+    pub shaft: [[f64; 3]; SHAFT_TRACE_LEN],
+    /// Each cylinder's last cycle at the interval's start, and the angle advanced at which its
+    /// running cycle ends (beyond the interval: none ends inside it).
+    pub prev: [CycleResult; 6],
+    pub cycle_end: [f64; 6],
+}
+
+impl Default for Traces {
+    fn default() -> Self {
+        Traces {
+            active: false,
+            view: 0.0,
+            cyl: [Trace::default(); 6],
+            shaft_n: 0,
+            shaft: [[0.0; 3]; SHAFT_TRACE_LEN],
+            prev: [CycleResult::default(); 6],
+            cycle_end: [0.0; 6],
+        }
+    }
+}
+
+impl Traces {
+    fn push_shaft(&mut self, t: f64, omega: f64, angle: f64) {
+        let i = (self.shaft_n as usize).min(SHAFT_TRACE_LEN - 1);
+        self.shaft[i] = [t, omega, angle];
+        self.shaft_n = i as u64 + 1;
+    }
+}
+
+impl Snapshot for Traces {
+    fn visit(&mut self, s: &mut dyn Slots) {
+        self.active.visit(s);
+        self.view.visit(s);
+        self.cyl.visit(s);
+        s.u64(&mut self.shaft_n);
+        self.shaft.visit(s);
+        self.prev.visit(s);
+        self.cycle_end.visit(s);
+        if self.shaft_n as usize > SHAFT_TRACE_LEN {
+            s.invalid("shaft trace length");
+        }
+    }
+}
+
 /// The bank inside the engine and the coupling's state.
 #[derive(Debug, Clone, PartialEq)]
 pub struct EngineCylinders {
     pub(crate) bank: CylinderBank,
     pub(crate) means: BankMeans,
+    pub(crate) traces: Traces,
 }
 
 impl Default for EngineCylinders {
@@ -285,7 +349,73 @@ impl EngineCylinders {
         EngineCylinders {
             bank: CylinderBank::new(params),
             means: BankMeans::default(),
+            traces: Traces::default(),
         }
+    }
+
+    /// Start the traces of a look-ahead (`on`: the crank-angle cylinders run in it).
+    pub(crate) fn begin_trace(&mut self, on: bool) {
+        let t = &mut self.traces;
+        t.active = on;
+        t.view = 0.0;
+        t.shaft_n = 0;
+        if !on {
+            return;
+        }
+        for (i, c) in self.bank.cylinders().iter().enumerate() {
+            t.cyl[i].start(c.pressure(), c.temperature());
+            t.prev[i] = *c.last_cycle();
+            t.cycle_end[i] = c.angle_to_cycle_end();
+        }
+    }
+
+    /// The engine is at the end of the look-ahead (or has none): read the bank as it is.
+    pub(crate) fn end_trace(&mut self) {
+        self.traces.active = false;
+    }
+
+    /// The engine's time is `angle` rad of crank angle into the look-ahead.
+    pub(crate) fn view(&mut self, angle: f64) {
+        self.traces.view = angle;
+    }
+
+    /// Closed coupling inside a look-ahead: shaft speed and crank angle advanced at time `t`
+    /// into the grid interval, linear between the shaft steps (explicit Euler: exact).
+    pub(crate) fn shaft_at(&self, t: f64) -> Option<(f64, f64)> {
+        let tr = &self.traces;
+        let n = tr.shaft_n as usize;
+        if !tr.active || n < 2 {
+            return None;
+        }
+        let e = &tr.shaft[..n];
+        let j = e.partition_point(|r| r[0] < t).clamp(1, n - 1);
+        let (a, b) = (e[j - 1], e[j]);
+        let w = ((t - a[0]) / (b[0] - a[0]).max(1e-15)).clamp(0.0, 1.0);
+        Some((a[1] + w * (b[1] - a[1]), a[2] + w * (b[2] - a[2])))
+    }
+
+    /// Cylinder `i` (0-based) at the engine's time: pressure, temperature, own crank angle and
+    /// the last complete cycle.
+    fn seen(&self, i: usize) -> (f64, f64, f64, &CycleResult) {
+        let c = self.bank.cylinder(i);
+        let tr = &self.traces;
+        if !tr.active {
+            return (
+                c.pressure(),
+                c.temperature(),
+                c.crank_angle(),
+                c.last_cycle(),
+            );
+        }
+        let (p, t) = tr.cyl[i].at(tr.view);
+        let back = (tr.cyl[i].end() - tr.view).max(0.0);
+        let phi = (c.crank_angle() - back).rem_euclid(2.0 * PI);
+        let last = if tr.view < tr.cycle_end[i] {
+            &tr.prev[i]
+        } else {
+            c.last_cycle()
+        };
+        (p, t, phi, last)
     }
 
     /// The bank (read only).
@@ -329,10 +459,11 @@ impl EngineCylinders {
     /// Tangential force F_T (28) of cylinder `i` (0-based) now, N.
     pub fn tangential_force(&self, i: usize, p_under: f64, omega: f64) -> f64 {
         let c = self.bank.cylinder(i);
+        let (p, _, phi, _) = self.seen(i);
         let f = crate::cylinder::forces::forces(
             c.geometry(),
-            c.crank_angle(),
-            c.pressure(),
+            phi,
+            p,
             p_under,
             omega,
             c.params.reciprocating_mass,
@@ -349,6 +480,7 @@ impl Snapshot for EngineCylinders {
     fn visit(&mut self, s: &mut dyn Slots) {
         self.bank.visit(s);
         self.means.visit(s);
+        self.traces.visit(s);
     }
 }
 
@@ -396,34 +528,50 @@ impl Engine {
         }
     }
 
-    /// One MVEM sub-step with the cylinders per the parameters.
-    pub(crate) fn coupled_sub_step(&mut self, h: f64) {
+    /// One MVEM sub-step with the cylinders per the parameters; returns the MVEM derivatives
+    /// at its start. `trace`: record the cylinders (a look-ahead); `start`: the derivatives at
+    /// the start when known.
+    pub(crate) fn coupled_sub_step(
+        &mut self,
+        h: f64,
+        trace: bool,
+        start: Option<crate::engine::State>,
+    ) -> crate::engine::State {
+        let crank = self.crank_angle_cylinders();
+        self.cyl.begin_trace(trace && crank);
         match (self.params.cylinder_model, self.params.cylinder_coupling) {
             (CylinderModel::CrankAngle, CylinderCoupling::Open) => self.open_sub_step(h),
             (CylinderModel::CrankAngle, CylinderCoupling::Closed) => self.closed_sub_step(h),
             _ => {
                 self.cyl.means.active = false;
-                self.sub_step(h, RackMode::Normal);
+                let k1 = self.sub_step_from(h, RackMode::Normal, start);
                 self.surrogate_refresh(h * self.state().omega);
+                k1
             }
         }
     }
 
-    fn open_sub_step(&mut self, h: f64) {
+    fn open_sub_step(&mut self, h: f64) -> crate::engine::State {
         self.cyl.means.active = false;
         let x0 = *self.state();
-        let (_, a) = self.derivatives(&x0, RackMode::Normal);
+        let (d, a) = self.derivatives(&x0, RackMode::Normal);
         let mut b = self.boundary_now(&x0, a.rack, a.cyl.fuel_per_cycle);
-        self.sub_step(h, RackMode::Normal);
+        let k1 = self.sub_step_from(h, RackMode::Normal, Some(d));
         // the crank angle the shaft turned (< 2 pi in one sub-step: omega h <= 1.5 rad)
         let dtheta = (self.state().theta - x0.theta).rem_euclid(2.0 * PI);
         b.speed = dtheta / h;
-        self.cyl.bank.advance(dtheta, &b);
+        let traces = if self.cyl.traces.active {
+            Some((&mut self.cyl.traces.cyl, 0.0))
+        } else {
+            None
+        };
+        self.cyl.bank.advance_traced(dtheta, &b, traces);
+        k1
     }
 
-    fn closed_sub_step(&mut self, h: f64) {
+    fn closed_sub_step(&mut self, h: f64) -> crate::engine::State {
         let x0 = *self.state();
-        let (_, a) = self.derivatives(&x0, RackMode::Normal);
+        let (d0, a) = self.derivatives(&x0, RackMode::Normal);
         let mut b = self.boundary_now(&x0, a.rack, a.cyl.fuel_per_cycle);
         let load_ext = a.load
             - if self.params.propeller_law_load {
@@ -449,9 +597,19 @@ impl Engine {
             self.cyl.means = m.filled(x0.omega);
         }
         let mut means = self.cyl.means;
-        for _ in 0..n {
+        let mut angle = 0.0;
+        if self.cyl.traces.active {
+            self.cyl.traces.push_shaft(0.0, omega, 0.0);
+        }
+        for k in 0..n {
             b.speed = omega;
-            let f = self.cyl.bank.advance_time(dt, &b);
+            let tr = &mut self.cyl.traces;
+            let traces = if tr.active {
+                Some((&mut tr.cyl, angle))
+            } else {
+                None
+            };
+            let f = self.cyl.bank.advance_time_traced(dt, &b, traces);
             let load = load_ext
                 + if self.params.propeller_law_load {
                     propeller::torque(omega)
@@ -472,6 +630,12 @@ impl Engine {
             ];
             means.ring_pos = (means.ring_pos + 1) % RING as u64;
             omega = omega1;
+            angle += f.dphi;
+            if self.cyl.traces.active {
+                self.cyl
+                    .traces
+                    .push_shaft((k + 1) as f64 * dt, omega, angle);
+            }
         }
         let (scav_flow, exh_flow, exh_enthalpy, omega_mean, torque) = means.window_means();
         self.cyl.means = BankMeans {
@@ -485,10 +649,14 @@ impl Engine {
         };
         // air path and governor over the sub-step with the shaft held
         let theta = self.cyl.bank.crank_angle();
-        let x = self.state_mut();
+        let x = self.integration_state_mut();
         x.omega = omega;
         x.theta = theta;
-        self.sub_step(h, RackMode::Normal);
+        let mut k1 = self.sub_step(h, RackMode::Normal);
+        // the air path's first stage, the shaft's derivatives at the start
+        k1.omega = d0.omega;
+        k1.theta = d0.theta;
+        k1
     }
 
     /// After a settle: restart the bank at the settled state and run it at that frozen
@@ -498,6 +666,7 @@ impl Engine {
     pub fn warm_cylinders(&mut self) {
         self.cyl.means = BankMeans::default();
         if !self.crank_angle_cylinders() {
+            self.rebase_grid();
             return;
         }
         let x = *self.state();
@@ -534,6 +703,7 @@ impl Engine {
             .filled(x.omega);
         }
         self.refresh_outputs();
+        self.rebase_grid();
     }
 
     /// Cylinder `i` (1-based, 1..=6) figures for the outputs: 0 when the crank-angle cylinders
@@ -548,11 +718,10 @@ impl Engine {
         if !self.crank_angle_cylinders() {
             return 0.0;
         }
-        let c = self.cyl.bank.cylinder(i - 1);
-        let last = c.last_cycle();
+        let (p, t, _, last) = self.cyl.seen(i - 1);
         let v = match what {
-            CylinderQuantity::Pressure => c.pressure(),
-            CylinderQuantity::Temperature => c.temperature(),
+            CylinderQuantity::Pressure => p,
+            CylinderQuantity::Temperature => t,
             CylinderQuantity::PeakPressure => last.p_max,
             CylinderQuantity::CompressionPressure => last.p_comp,
             CylinderQuantity::Imep => last.imep,

@@ -85,7 +85,8 @@ fn step_splits_into_whole_sub_steps_and_a_remainder() {
 }
 
 /// The sub-step is accurate: a manoeuvre at the internal sub-step matches one integrated at a
-/// 10x finer step (steps shorter than SUB_STEP are single RK4 steps of that length).
+/// 10x finer step (the reference scheme `step_exact` takes a step shorter than SUB_STEP as one
+/// RK4 step of that length).
 #[test]
 fn sub_step_is_accurate() {
     let run = |dt: f64| {
@@ -100,7 +101,7 @@ fn sub_step_is_accurate() {
             if t > 25.0 {
                 e.inputs.speed_setpoint = 100.0 * RPM;
             }
-            e.step(dt);
+            e.step_exact(dt);
             if (i + 1) % every == 0 {
                 let o = *e.outputs();
                 trace.push((

@@ -123,7 +123,12 @@ fn load_rejection_with_the_governor_off_trips_at_107_percent_and_cuts_fuel() {
         100.0 * max / MCR_SPEED,
         first / RPM
     );
-    assert!(first >= OVERSPEED_TRIP, "tripped at {first}");
+    // The trip acts where the speed crosses 107 % inside a sub-step; by the sub-step's end the
+    // fuel cut has taken back a little of the speed.
+    assert!(
+        (first - OVERSPEED_TRIP).abs() < 0.005 * OVERSPEED_TRIP,
+        "tripped at {first}"
+    );
     assert!(max < 1.12 * MCR_SPEED, "overshoot beyond the trip: {max}");
     assert!(trips >= 1);
 }
@@ -162,7 +167,12 @@ fn overspeed_trip_through_the_fmu() {
         }
     }
     let n = tripped_at.expect("overspeedTrip output became true");
-    assert!(n >= OVERSPEED_TRIP && max < 1.12 * MCR_SPEED, "{n} {max}");
+    // tripped where the speed crossed 107 % (inside a sub-step: the speed reported after it
+    // may be a little lower)
+    assert!(
+        (n - OVERSPEED_TRIP).abs() < 0.005 * OVERSPEED_TRIP && max < 1.12 * MCR_SPEED,
+        "{n} {max}"
+    );
     // The trip latches below 100 % of MCR until the handle is at stop, then resets.
     assert!(latched, "the trip did not latch");
     let r = reset_at.expect("overspeedTrip reset");

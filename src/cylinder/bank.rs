@@ -1,7 +1,7 @@
 //! The six cylinders of the 6S60MC on one crankshaft, firing order 1-5-3-4-2-6, 60 deg apart.
 
 use super::boundary::Boundary;
-use super::cylinder::{Cylinder, InstantFlows};
+use super::cylinder::{Cylinder, InstantFlows, Trace};
 use super::params::CylinderParams;
 use crate::snapshot::{Slots, Snapshot};
 use std::f64::consts::PI;
@@ -50,9 +50,21 @@ impl CylinderBank {
 
     /// Advance every cylinder by `dphi` rad of crank angle.
     pub fn advance(&mut self, dphi: f64, b: &Boundary) -> BankFlows {
+        self.advance_traced(dphi, b, None)
+    }
+
+    /// `advance`, recording each cylinder's steps in its trace at the angle advanced plus the
+    /// offset given with the traces.
+    pub fn advance_traced(
+        &mut self,
+        dphi: f64,
+        b: &Boundary,
+        mut traces: Option<(&mut [Trace; N_CYL], f64)>,
+    ) -> BankFlows {
         let mut out = BankFlows::default();
-        for c in self.cylinders.iter_mut() {
-            let f = c.advance(dphi, b);
+        for (i, c) in self.cylinders.iter_mut().enumerate() {
+            let tr = traces.as_mut().map(|(t, off)| (&mut t[i], *off));
+            let f = c.advance_traced(dphi, b, tr);
             out.dphi = f.dphi;
             out.dt = f.dt;
             out.add(&f);
@@ -71,12 +83,22 @@ impl CylinderBank {
     /// Advance by time `dt` s at the boundary speed (dphi = omega dt, MODEL.md (42)); the crank
     /// angle is split into steps of at most `params.max_step`.
     pub fn advance_time(&mut self, dt: f64, b: &Boundary) -> BankFlows {
+        self.advance_time_traced(dt, b, None)
+    }
+
+    /// `advance_time` with the traces of `advance_traced`.
+    pub fn advance_time_traced(
+        &mut self,
+        dt: f64,
+        b: &Boundary,
+        traces: Option<(&mut [Trace; N_CYL], f64)>,
+    ) -> BankFlows {
         let omega = if b.speed.is_finite() {
             b.speed.max(0.0)
         } else {
             0.0
         };
-        let mut f = self.advance(omega * dt, b);
+        let mut f = self.advance_traced(omega * dt, b, traces);
         f.dt = dt;
         f
     }

@@ -101,6 +101,85 @@ impl InstantFlows {
     }
 }
 
+/// Entries of a [`Trace`]: one grid interval of the engine (50 ms) up to 2.5 x MCR speed
+/// (79 deg in steps of >= 0.5 deg) fits.
+pub const TRACE_LEN: usize = 192;
+
+/// Pressure and temperature of one cylinder at the end of each integration step of an
+/// advance, against the crank angle advanced (rad): the engine reads its cylinders between
+/// grid points from here. A full trace keeps overwriting its last entry (coarser, still exact
+/// at the end).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Trace {
+    pub n: u64,
+    pub angle: [f64; TRACE_LEN],
+    pub p: [f64; TRACE_LEN],
+    pub t: [f64; TRACE_LEN],
+}
+
+impl Default for Trace {
+    fn default() -> Self {
+        Trace {
+            n: 0,
+            angle: [0.0; TRACE_LEN],
+            p: [0.0; TRACE_LEN],
+            t: [0.0; TRACE_LEN],
+        }
+    }
+}
+
+impl Trace {
+    /// Restart at angle 0 with pressure `p` and temperature `t`.
+    pub fn start(&mut self, p: f64, t: f64) {
+        self.n = 0;
+        self.push(0.0, p, t);
+    }
+
+    #[inline]
+    pub fn push(&mut self, angle: f64, p: f64, t: f64) {
+        let i = (self.n as usize).min(TRACE_LEN - 1);
+        self.angle[i] = angle;
+        self.p[i] = p;
+        self.t[i] = t;
+        self.n = i as u64 + 1;
+    }
+
+    /// Pressure and temperature at angle `a`, linear between the recorded step ends.
+    pub fn at(&self, a: f64) -> (f64, f64) {
+        let n = (self.n as usize).clamp(1, TRACE_LEN);
+        let angle = &self.angle[..n];
+        let j = angle.partition_point(|&x| x < a);
+        if j == 0 {
+            return (self.p[0], self.t[0]);
+        }
+        if j >= n {
+            return (self.p[n - 1], self.t[n - 1]);
+        }
+        let w = ((a - angle[j - 1]) / (angle[j] - angle[j - 1]).max(1e-15)).clamp(0.0, 1.0);
+        (
+            self.p[j - 1] + w * (self.p[j] - self.p[j - 1]),
+            self.t[j - 1] + w * (self.t[j] - self.t[j - 1]),
+        )
+    }
+
+    /// Angle of the last entry, rad.
+    pub fn end(&self) -> f64 {
+        self.angle[(self.n as usize).clamp(1, TRACE_LEN) - 1]
+    }
+}
+
+impl Snapshot for Trace {
+    fn visit(&mut self, s: &mut dyn Slots) {
+        s.u64(&mut self.n);
+        self.angle.visit(s);
+        self.p.visit(s);
+        self.t.visit(s);
+        if self.n as usize > TRACE_LEN {
+            s.invalid("cylinder trace length");
+        }
+    }
+}
+
 /// What is latched or recorded within the running cycle.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 struct CycleRecord {
@@ -385,6 +464,10 @@ impl Cylinder {
     pub fn last_cycle(&self) -> &CycleResult {
         &self.last
     }
+    /// Crank angle left to the end of the running cycle (the next BDC), rad, in (0, 2 pi].
+    pub fn angle_to_cycle_end(&self) -> f64 {
+        3.0 * PI - self.phi
+    }
     /// Number of complete cycles since construction or reset.
     pub fn cycles(&self) -> u64 {
         self.cycles
@@ -591,6 +674,17 @@ impl Cylinder {
     /// Advance by `dphi` rad of crank angle at the boundary `b`, in equal steps no larger than
     /// `params.max_step` (a step is split where a cycle ends). Returns what crossed the walls.
     pub fn advance(&mut self, dphi: f64, b: &Boundary) -> InstantFlows {
+        self.advance_traced(dphi, b, None)
+    }
+
+    /// `advance`, recording pressure and temperature after every step in `trace` at the angle
+    /// advanced plus the offset given with it.
+    pub fn advance_traced(
+        &mut self,
+        dphi: f64,
+        b: &Boundary,
+        mut trace: Option<(&mut Trace, f64)>,
+    ) -> InstantFlows {
         let mut fl = InstantFlows::default();
         if !(dphi.is_finite() && dphi > 0.0) {
             return fl;
@@ -618,11 +712,17 @@ impl Cylinder {
             if self.in_main_combustion(h) {
                 // half steps where the heat release rate is steep
                 self.step(0.5 * h, b, &c, &mut acc);
+                if let Some((tr, off)) = trace.as_mut() {
+                    tr.push(*off + dphi - left + 0.5 * h, self.pressure(), self.y[T]);
+                }
                 self.step(0.5 * h, b, &c, &mut acc);
             } else {
                 self.step(h, b, &c, &mut acc);
             }
             left -= h;
+            if let Some((tr, off)) = trace.as_mut() {
+                tr.push(*off + dphi - left, self.pressure(), self.y[T]);
+            }
             if self.phi >= 3.0 * PI - 1e-9 {
                 self.finish_cycle();
             }

@@ -62,6 +62,6 @@ pub mod wiebe;
 pub use bank::{BankFlows, CylinderBank};
 pub use boundary::{representative_boundary, Boundary};
 pub use cycle::CycleResult;
-pub use cylinder::{Cylinder, InstantFlows};
+pub use cylinder::{Cylinder, InstantFlows, Trace};
 pub use params::CylinderParams;
 pub use steady::{run_to_steady, SteadyRun, TracePoint};
