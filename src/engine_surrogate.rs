@@ -7,8 +7,9 @@
 //! resources at instantiation) and shared between clones through an `Arc`; a snapshot carries
 //! only the per-cycle figures below, so a restored state continues bit for bit on an engine
 //! holding the same weights. The per-cycle figures (p_max and its angle, p_comp, IMEP: about
-//! 470 network evaluations) are recomputed once per revolution, the instantaneous pressures on
-//! each read (one evaluation each).
+//! 470 network evaluations) are recomputed once per revolution when the operating point has
+//! moved (by more than `OP_TOLERANCE` relative), the instantaneous pressures on each read (one
+//! evaluation each).
 
 use crate::cylinder::bank::firing_phase;
 use crate::cylinder::forces::forces;
@@ -30,7 +31,16 @@ pub struct SurrogateCylinders {
     p_comp: f64,
     imep: f64,
     extrapolation: f64,
+    /// The operating point (fuel per cycle, scavenge pressure, speed) the figures are of.
+    op: [f64; 3],
 }
+
+/// Relative change of an operating-point coordinate below which the per-cycle figures are
+/// kept instead of recomputed (470 network evaluations): p_max and IMEP scale about in
+/// proportion to fuel and scavenge pressure, so they move by ~1e-5 relative, 0.001 bar of
+/// 140, where the network's own error is ~1 %. In steady running they are then computed once;
+/// in a transient once per revolution, as before.
+const OP_TOLERANCE: f64 = 1e-5;
 
 impl SurrogateCylinders {
     fn stale() -> f64 {
@@ -44,6 +54,13 @@ impl SurrogateCylinders {
         if self.since_update < 2.0 * PI {
             return;
         }
+        let op = [fuel, p_scav, omega];
+        let near = |a: f64, b: f64| (a - b).abs() <= OP_TOLERANCE * b.abs().max(1e-12);
+        if self.since_update < Self::stale() && op.iter().zip(&self.op).all(|(&a, &b)| near(a, b)) {
+            self.since_update = 0.0;
+            return;
+        }
+        self.op = op;
         let c = w.cycle(fuel, p_scav, omega);
         self.p_max = c.p_max;
         self.angle_p_max = c.angle_p_max;
@@ -62,6 +79,7 @@ impl Snapshot for SurrogateCylinders {
         self.p_comp.visit(s);
         self.imep.visit(s);
         self.extrapolation.visit(s);
+        self.op.visit(s);
     }
 }
 
