@@ -51,7 +51,19 @@
 //!   pressure outputs from the neural-network surrogate (engine_surrogate.rs); `Engine::validate`
 //!   refuses it until the weights are loaded.
 //!
-//! Nothing here allocates per step; the state (bank and frozen means) is plain data.
+//! # On the integration grid
+//!
+//! The engine takes its sub-steps on a grid of its own (engine.rs): each sub-step above runs
+//! once, as a look-ahead to the next grid point, whatever the communication step, so the
+//! bank's crank-angle steps do not depend on where the communication points fall (at 2 ms,
+//! 1.26 deg a call, the bank used to take two steps per call where one would do). During the
+//! look-ahead each cylinder records its pressure and temperature at the end of every step,
+//! and the closed coupling its shaft steps (`Traces`); a communication point inside the
+//! interval reads the cylinders there, linearly between step ends, the shaft speed and crank
+//! angle between shaft steps, and a cycle's figures only once the engine's time has passed the
+//! cycle's end. The traces are state: snapshots carry them.
+//!
+//! Nothing here allocates per step; the state (bank, frozen means, traces) is plain data.
 
 use crate::cylinder::{BankFlows, Boundary, CycleResult, CylinderBank, CylinderParams, Trace};
 use crate::engine::{Engine, RackMode};

@@ -335,7 +335,9 @@ fn cost_per_simulated_second_in_each_mode() {
 #[test]
 fn closed_coupling_splitting_error() {
     // 83.3 -> 95.5 rpm setpoint step, closed coupling, communication step 50 ms (one MVEM
-    // sub-step per bank advance) against 10 ms (five): the splitting error of the coupling.
+    // sub-step per bank advance) against 10 ms (five) of the reference scheme `step_exact`
+    // (`step` keeps its 50 ms grid at any communication step): the splitting error of the
+    // coupling.
     let run = |dt: f64| {
         let mut e = engine(83.3, CylinderCoupling::Closed);
         e.inputs.fuel_index = 1.1;
@@ -343,7 +345,7 @@ fn closed_coupling_splitting_error() {
         let mut trace = Vec::new();
         let every = (0.5 / dt).round() as usize;
         for k in 1..=(30.0 / dt).round() as usize {
-            e.step(dt);
+            e.step_exact(dt);
             if k % every == 0 {
                 let o = e.outputs();
                 trace.push((o.scavenge_pressure, o.turbocharger_speed));

@@ -283,6 +283,8 @@ struct Ctx {
     woschni_factor: f64,
     /// Valve events' crank-angle shift from the hydraulic lag at this speed, rad.
     valve_shift: f64,
+    /// Start of injection in the cycle's angle (VIT at the boundary's rack), rad.
+    soi_phi: f64,
 }
 
 /// Kinematics at the end of the last step, which is the next step's start: saves one
@@ -500,6 +502,7 @@ impl Cylinder {
             woschni_factor: self.woschni_factor,
             valve_shift: (self.params.valve_lag * (omega_true - self.params.valve_timing_speed))
                 .clamp(-0.5, 0.5),
+            soi_phi: TWO_PI + start_of_injection(&self.params, b.fuel_index),
         }
     }
 
@@ -797,7 +800,7 @@ impl Cylinder {
         self.vol = v1;
         self.kin_cache = KinCache(Some((self.phi, kin1)));
         // injection starts within this step: latch it with p, T interpolated to the start
-        let soi_phi = TWO_PI + start_of_injection(&self.params, b.fuel_index);
+        let soi_phi = c.soi_phi;
         if !self.rec.injected && self.phi >= soi_phi {
             let s = ((soi_phi - phi0) / h).clamp(0.0, 1.0);
             let p_soi = p0 + s * (self.pressure() - p0);
