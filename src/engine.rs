@@ -224,6 +224,21 @@ impl State {
     }
 }
 
+impl State {
+    /// Physical guards of an interpolated state (crank angle already in range): a cubic may
+    /// overshoot its ends a little.
+    #[inline]
+    fn guard_between(&mut self) {
+        self.omega = self.omega.clamp(0.0, SHAFT_SPEED_MAX);
+        self.omega_tc = self.omega_tc.clamp(0.0, TC_SPEED_MAX);
+        self.p_im = self.p_im.clamp(P_MIN, P_MAX);
+        self.t_im = self.t_im.clamp(T_MIN, T_MAX);
+        self.p_em = self.p_em.clamp(P_MIN, P_MAX);
+        self.t_em = self.t_em.clamp(T_MIN, T_MAX);
+        self.gov_integral = self.gov_integral.clamp(-2.0, 2.0);
+    }
+}
+
 impl Snapshot for State {
     fn visit(&mut self, s: &mut dyn Slots) {
         self.omega.visit(s);
@@ -510,28 +525,33 @@ impl Engine {
             |a: f64, da: f64, b: f64, db: f64| h00 * a + h10 * h * da + h01 * b + h11 * h * db;
         let (a, b) = (&g.x0, &g.x1);
         let (da, db) = (&g.d0, &g.d1);
-        let dtheta = (b.theta - a.theta).rem_euclid(2.0 * PI);
+        // crank angle unwrapped over the interval (both ends are in [0, 2 pi))
+        let mut dtheta = b.theta - a.theta;
+        if dtheta < 0.0 {
+            dtheta += 2.0 * PI;
+        }
         let mut x = State {
             omega: herm(a.omega, da.omega, b.omega, db.omega),
-            theta: herm(a.theta, da.theta, a.theta + dtheta, db.theta),
+            theta: herm(0.0, da.theta, dtheta, db.theta),
             omega_tc: herm(a.omega_tc, da.omega_tc, b.omega_tc, db.omega_tc),
             p_im: herm(a.p_im, da.p_im, b.p_im, db.p_im),
             t_im: herm(a.t_im, da.t_im, b.t_im, db.t_im),
             p_em: herm(a.p_em, da.p_em, b.p_em, db.p_em),
             t_em: herm(a.t_em, da.t_em, b.t_em, db.t_em),
-            gov_integral: herm(
-                a.gov_integral,
-                da.gov_integral,
-                b.gov_integral,
-                db.gov_integral,
-            ),
+            gov_integral: herm(a.gov_integral, da.gov_integral, b.gov_integral, db.gov_integral),
         };
         // closed coupling: the shaft ran in crank angle; its speed and angle come from there
         if let Some((omega, angle)) = self.cyl.shaft_at(s * h) {
             x.omega = omega;
-            x.theta = a.theta + angle;
+            x.theta = angle;
         }
-        x.guard();
+        // the angle into the interval, then the crank angle in [0, 2 pi)
+        let angle = x.theta.clamp(0.0, dtheta);
+        x.theta = a.theta + angle;
+        if x.theta >= 2.0 * PI {
+            x.theta -= 2.0 * PI;
+        }
+        x.guard_between();
         let mut o = lerp_outputs(&g.out0, &g.out1, s);
         o.shaft_speed = x.omega;
         o.crank_angle = x.theta;
@@ -552,8 +572,7 @@ impl Engine {
         } else {
             0.0
         };
-        let angle = (x.theta - a.theta).rem_euclid(2.0 * PI);
-        self.cyl.view(angle.min(dtheta));
+        self.cyl.view(angle);
         self.x = x;
         self.outputs = o;
     }
