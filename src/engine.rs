@@ -538,7 +538,12 @@ impl Engine {
             t_im: herm(a.t_im, da.t_im, b.t_im, db.t_im),
             p_em: herm(a.p_em, da.p_em, b.p_em, db.p_em),
             t_em: herm(a.t_em, da.t_em, b.t_em, db.t_em),
-            gov_integral: herm(a.gov_integral, da.gov_integral, b.gov_integral, db.gov_integral),
+            gov_integral: herm(
+                a.gov_integral,
+                da.gov_integral,
+                b.gov_integral,
+                db.gov_integral,
+            ),
         };
         // closed coupling: the shaft ran in crank angle; its speed and angle come from there
         if let Some((omega, angle)) = self.cyl.shaft_at(s * h) {

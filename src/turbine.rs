@@ -32,10 +32,9 @@ pub struct TurbinePoint {
     pub expansion_ratio: f64,
 }
 
-/// psi(x) of (11), x = p_b/p_em in (0, 1), and x^((k-1)/k) as a by-product.
+/// psi(x) of (11), x = p_b/p_em in (0, 1), and x^((k-1)/k) as a by-product; `lx` = ln x.
 #[inline]
-fn psi_subcritical(x: f64, k: f64) -> (f64, f64) {
-    let lx = x.ln();
+fn psi_subcritical(lx: f64, k: f64) -> (f64, f64) {
     let e1 = ((k - 1.0) / k * lx).exp();
     let a = (2.0 / k * lx).exp();
     let arg = (2.0 * k / (k - 1.0) * a * (1.0 - e1)).max(0.0);
@@ -52,9 +51,9 @@ pub fn flow_function(x: f64, k: f64) -> (f64, f64) {
         let psi_max = (l_crit / (k - 1.0)).exp() * (2.0 * k / (k + 1.0)).sqrt();
         (psi_max, ((k - 1.0) / k * lx).exp())
     } else if x < 1.0 - LINEAR_BAND {
-        psi_subcritical(x, k)
+        psi_subcritical(lx, k)
     } else {
-        let (psi_b, _) = psi_subcritical(1.0 - LINEAR_BAND, k);
+        let (psi_b, _) = psi_subcritical((1.0 - LINEAR_BAND).ln(), k);
         let psi = (psi_b * (1.0 - x) / LINEAR_BAND).max(-psi_b);
         // Isentropic temperature ratio, never above 1 (no work taken from back flow).
         let e1 = ((k - 1.0) / k * lx.min(0.0)).exp();
