@@ -324,11 +324,35 @@ pub(crate) struct Grid {
     x1: State,
     d1: State,
     out1: Outputs,
-    /// `d1` may serve as the next look-ahead's first stage if the inputs and parameters are
-    /// still those it was computed with.
+    /// `d1` may serve as the next look-ahead's first stage if the inputs and parameters it
+    /// read are still those it was computed with.
     reusable: bool,
-    inputs1: Inputs,
-    params1: EngineParams,
+    key1: DerivativeKey,
+}
+
+/// Everything besides the state that the derivatives read from the inputs and parameters:
+/// the three inputs, the ambient and governor parameters, the load and cylinder switches.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+struct DerivativeKey([f64; 8], [bool; 2], [u64; 2]);
+
+impl DerivativeKey {
+    fn of(e: &Engine) -> DerivativeKey {
+        let (u, p) = (&e.inputs, &e.params);
+        DerivativeKey(
+            [
+                u.fuel_index,
+                u.load_torque,
+                u.speed_setpoint,
+                p.ambient_pressure,
+                p.ambient_temperature,
+                p.cooling_water_temperature,
+                p.governor_gain,
+                p.governor_integral_time,
+            ],
+            [p.governor_enabled, p.propeller_law_load],
+            [p.cylinder_model.code(), p.cylinder_coupling.code()],
+        )
+    }
 }
 
 /// Two times closer than this are the same grid point, s: absorbs the rounding of a time
@@ -356,10 +380,17 @@ impl Snapshot for Grid {
         self.d1.visit(s);
         self.out1.visit(s);
         self.reusable.visit(s);
-        self.inputs1.fuel_index.visit(s);
-        self.inputs1.load_torque.visit(s);
-        self.inputs1.speed_setpoint.visit(s);
-        self.params1.visit(s);
+        let k = &mut self.key1;
+        k.0.visit(s);
+        k.1.visit(s);
+        s.u64(&mut k.2[0]);
+        s.u64(&mut k.2[1]);
+        use crate::engine_cylinders::{CylinderCoupling, CylinderModel};
+        if CylinderModel::from_code(k.2[0]).is_none()
+            || CylinderCoupling::from_code(k.2[1]).is_none()
+        {
+            s.invalid("cylinder model code of the look-ahead");
+        }
     }
 }
 
@@ -481,7 +512,8 @@ impl Engine {
     /// ones computed at the end of the last look-ahead).
     fn look_ahead(&mut self) {
         let g = &self.grid;
-        let reuse = g.reusable && g.inputs1 == self.inputs && g.params1 == self.params;
+        let key = DerivativeKey::of(self);
+        let reuse = g.reusable && g.key1 == key;
         let start = if reuse {
             self.grid.d1
         } else {
@@ -500,8 +532,7 @@ impl Engine {
         g.out1 = self.outputs;
         g.ahead = true;
         g.reusable = true;
-        g.inputs1 = self.inputs;
-        g.params1.clone_from(&self.params);
+        g.key1 = key;
     }
 
     /// Move to the end of the look-ahead: t1 becomes the grid point.
