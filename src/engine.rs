@@ -689,6 +689,7 @@ impl Engine {
     }
 
     /// The right-hand side of the MVEM at state `x`: time derivatives and the algebraic values.
+    #[inline(always)]
     pub(crate) fn derivatives(&self, x: &State, mode: RackMode) -> (State, Aux) {
         let p = &self.params;
         // Parameters are validated at the FMU boundary; clamp anyway so that no parameter
