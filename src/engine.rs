@@ -621,7 +621,8 @@ impl Engine {
         &self.outputs
     }
 
-    /// The continuous states (read only).
+    /// The continuous states at the engine's time (read only): between grid points the
+    /// interpolated ones, as the outputs.
     pub fn state(&self) -> &State {
         &self.x
     }
