@@ -588,29 +588,9 @@ impl Engine {
             x.theta -= 2.0 * PI;
         }
         x.guard_between();
-        let mut o = lerp_outputs(&g.out0, &g.out1, s);
-        o.shaft_speed = x.omega;
-        o.crank_angle = x.theta;
-        o.turbocharger_speed = x.omega_tc;
-        o.scavenge_pressure = x.p_im;
-        o.scavenge_temperature = x.t_im;
-        o.exhaust_receiver_pressure = x.p_em;
-        o.exhaust_receiver_temperature = x.t_em;
-        o.brake_power = o.brake_torque * x.omega;
-        o.indicated_power = o.indicated_torque * x.omega;
-        o.sfoc = if o.brake_power > 1.0e3 {
-            o.fuel_mass_flow / o.brake_power
-        } else {
-            0.0
-        };
-        o.mechanical_efficiency = if o.indicated_torque > 0.0 {
-            o.brake_torque / o.indicated_torque
-        } else {
-            0.0
-        };
+        interpolate_outputs(&mut self.outputs, &g.out0, &g.out1, s, &x);
         self.cyl.view(angle);
         self.x = x;
-        self.outputs = o;
     }
 
     pub fn time(&self) -> f64 {
@@ -953,33 +933,27 @@ fn hermite(s: f64) -> (f64, f64, f64, f64) {
     )
 }
 
-/// Every real output linearly between `a` and `b`; the switches as in `a`.
-fn lerp_outputs(a: &Outputs, b: &Outputs, s: f64) -> Outputs {
-    let l = |x: f64, y: f64| x + s * (y - x);
+/// The outputs at the fraction `s` of the interval from `a` to `b`, in place: the states from
+/// the interpolated state `x`, powers and ratios from the torques and flows, which, with every
+/// other real output, go linearly from `a` to `b`; the switches as in `a`.
+#[inline]
+fn interpolate_outputs(o: &mut Outputs, a: &Outputs, b: &Outputs, s: f64, x: &State) {
+    let l = |p: f64, q: f64| p + s * (q - p);
     macro_rules! lerp {
         ($($f:ident),*) => {
-            Outputs { $($f: l(a.$f, b.$f),)* ..*a }
+            $(o.$f = l(a.$f, b.$f);)*
         };
     }
     lerp!(
-        shaft_speed,
         brake_torque,
-        brake_power,
-        indicated_power,
         indicated_torque,
         friction_torque,
         load_torque_total,
         bmep,
         fuel_mass_flow,
         fuel_per_cycle,
-        sfoc,
         fuel_index_actual,
-        scavenge_pressure,
-        scavenge_temperature,
-        exhaust_receiver_pressure,
-        exhaust_receiver_temperature,
         turbine_outlet_temperature,
-        turbocharger_speed,
         compressor_pressure_ratio,
         compressor_mass_flow,
         compressor_efficiency,
@@ -987,7 +961,6 @@ fn lerp_outputs(a: &Outputs, b: &Outputs, s: f64) -> Outputs {
         cylinder_air_flow,
         excess_air_ratio,
         indicated_efficiency,
-        crank_angle,
         exhaust_gas_flow,
         cylinder_exhaust_temperature,
         compressor_outlet_temperature,
@@ -995,9 +968,30 @@ fn lerp_outputs(a: &Outputs, b: &Outputs, s: f64) -> Outputs {
         intercooler_pressure_drop,
         turbine_efficiency,
         turbine_expansion_ratio,
-        blower_pressure_rise,
-        mechanical_efficiency
-    )
+        blower_pressure_rise
+    );
+    o.shaft_speed = x.omega;
+    o.crank_angle = x.theta;
+    o.turbocharger_speed = x.omega_tc;
+    o.scavenge_pressure = x.p_im;
+    o.scavenge_temperature = x.t_im;
+    o.exhaust_receiver_pressure = x.p_em;
+    o.exhaust_receiver_temperature = x.t_em;
+    o.brake_power = o.brake_torque * x.omega;
+    o.indicated_power = o.indicated_torque * x.omega;
+    o.sfoc = if o.brake_power > 1.0e3 {
+        o.fuel_mass_flow / o.brake_power
+    } else {
+        0.0
+    };
+    o.mechanical_efficiency = if o.indicated_torque > 0.0 {
+        o.brake_torque / o.indicated_torque
+    } else {
+        0.0
+    };
+    o.blower_on = a.blower_on;
+    o.surge = a.surge;
+    o.overspeed_trip = a.overspeed_trip;
 }
 
 impl Snapshot for Engine {
