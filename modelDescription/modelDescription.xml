@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MarineDiesel" guid="{a63063d5-c201-8f6c-87e3-9978725b8476}" description="MAN B&amp;W 6S60MC marine two-stroke diesel: mean value engine model with crank-angle cylinders. fmi2DoStep accepts communication steps up to 3600 s (longer ones: fmi2Error, split them)." version="0.1.0" license="MIT" generationTool="MarineDiesel package-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MarineDiesel" guid="{7d301679-cd26-8b06-9483-1873ca008f23}" description="MAN B&amp;W 6S60MC marine two-stroke diesel: mean value engine model with crank-angle cylinders. fmi2DoStep accepts communication steps up to 3600 s (longer ones: fmi2Error, split them)." version="0.1.0" license="MIT" generationTool="MarineDiesel package-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MarineDiesel" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad/s">
@@ -89,6 +89,12 @@
         <Item name="closed" value="1" description="Cylinder torque drives the shaft, cylinder flows drive the receivers"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="InputSampling">
+      <Enumeration>
+        <Item name="grid" value="0" description="At the points of the engine&apos;s 50 ms integration grid; communication points between them are interpolated (fastest)"/>
+        <Item name="communicationPoint" value="1" description="At every communication point: an integration step ends at each (up to 25 x the cost at 2 ms steps)"/>
+      </Enumeration>
+    </SimpleType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Calls that return fmi2Warning or fmi2Discard"/>
@@ -137,6 +143,9 @@
     </ScalarVariable>
     <ScalarVariable name="cylinderCoupling" valueReference="17" description="Crank-angle cylinder coupling: open (mean value model drives shaft and receivers, cylinders follow), closed (cylinder torque drives the shaft, cylinder flows drive the receivers)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="CylinderCoupling" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="inputSampling" valueReference="20" description="When inputs take effect: grid (held from one point of the 50 ms integration grid to the next, up to 50 ms late; fastest) or communicationPoint (at the communication point they are set at)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="InputSampling" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="shaftSpeed" valueReference="100" description="Crankshaft speed" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm"/>
@@ -360,7 +369,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="14" dependencies=""/>
       <Unknown index="15" dependencies=""/>
       <Unknown index="16" dependencies=""/>
       <Unknown index="17" dependencies=""/>
@@ -433,9 +441,9 @@
       <Unknown index="84" dependencies=""/>
       <Unknown index="85" dependencies=""/>
       <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="14"/>
       <Unknown index="15"/>
       <Unknown index="16"/>
       <Unknown index="17"/>
@@ -508,6 +516,7 @@
       <Unknown index="84"/>
       <Unknown index="85"/>
       <Unknown index="86"/>
+      <Unknown index="87"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

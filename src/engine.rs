@@ -49,6 +49,11 @@
 //! engine's state (snapshots restore it bit for bit). Cost: four derivative evaluations per
 //! sub-step and a few dozen multiplications per communication point, where stepping to each
 //! communication point cost five evaluations per call (25 x more at 2 ms).
+//!
+//! Where inputs must act at the communication point they are set at (a master that steps in
+//! load torque or needs the exact response to it), `EngineParams::input_sampling =
+//! CommunicationPoint` (FMU `inputSampling = communicationPoint`) makes `step` the reference
+//! scheme `step_exact`, at its cost.
 
 use crate::params::*;
 use crate::snapshot::{Slots, Snapshot};
@@ -444,8 +449,12 @@ impl Engine {
 
     /// Advance by `dt` seconds (any dt > 0). The model advances on its own grid of whole
     /// sub-steps of `SUB_STEP` (inputs sampled at each grid point); a time between grid points
-    /// reports values interpolated inside the grid interval (see the module doc).
+    /// reports values interpolated inside the grid interval (see the module doc). With
+    /// `params.input_sampling = CommunicationPoint` it is `step_exact`.
     pub fn step(&mut self, dt: f64) {
+        if self.params.input_sampling == crate::input_sampling::InputSampling::CommunicationPoint {
+            return self.step_exact(dt);
+        }
         if dt.is_nan() || dt <= 0.0 || dt.is_infinite() {
             return;
         }

@@ -248,6 +248,9 @@ pub struct EngineParams {
     pub cylinder_model: crate::engine_cylinders::CylinderModel,
     /// Coupling of the crank-angle cylinders: open (default) or closed.
     pub cylinder_coupling: crate::engine_cylinders::CylinderCoupling,
+    /// When `Engine::step` reads the inputs: on the integration grid (default) or at every
+    /// communication point.
+    pub input_sampling: crate::input_sampling::InputSampling,
 }
 
 impl Default for EngineParams {
@@ -263,6 +266,7 @@ impl Default for EngineParams {
             governor_integral_time: 3.0,
             cylinder_model: Default::default(),
             cylinder_coupling: Default::default(),
+            input_sampling: Default::default(),
         }
     }
 }
@@ -337,6 +341,7 @@ impl Snapshot for EngineParams {
         self.governor_integral_time.visit(s);
         self.cylinder_model.visit(s);
         self.cylinder_coupling.visit(s);
+        self.input_sampling.visit(s);
     }
 }
 

@@ -180,3 +180,57 @@ fn overspeed_trip_is_located_inside_the_sub_step() {
     println!("overspeed trip: peak read at 10 ms steps {over:.3} rpm from the trip speed");
     assert!(over.abs() < 0.2, "{over}");
 }
+
+/// `input_sampling = CommunicationPoint`: `step` is the reference scheme (bit for bit
+/// `step_exact`), so a load torque set between grid points acts at once, where the grid holds
+/// it until the next grid point.
+#[test]
+fn communication_point_sampling_is_the_exact_scheme() {
+    use marine_diesel::input_sampling::InputSampling;
+    for (model, coupling) in [
+        (CylinderModel::MeanValue, CylinderCoupling::Open),
+        (CylinderModel::CrankAngle, CylinderCoupling::Closed),
+    ] {
+        let grid = params(model, coupling);
+        let exact = EngineParams {
+            input_sampling: InputSampling::CommunicationPoint,
+            ..grid.clone()
+        };
+        // (sampling, with the torque step): exact+, exact by step_exact+, exact-, grid+, grid-
+        let mut e: Vec<Engine> = (0..5)
+            .map(|k| Engine::new(if k < 3 { exact.clone() } else { grid.clone() }))
+            .collect();
+        let torque = 0.2 * e[0].outputs().load_torque_total;
+        let h = 0.002;
+        for k in 0..20 {
+            if k == 6 {
+                // 12 ms into the first grid interval
+                for j in [0, 1, 3] {
+                    e[j].inputs.load_torque = torque;
+                }
+            }
+            for (j, x) in e.iter_mut().enumerate() {
+                if j == 1 {
+                    x.step_exact(h);
+                } else {
+                    x.step(h);
+                }
+            }
+            assert_eq!(e[0].state().omega.to_bits(), e[1].state().omega.to_bits());
+        }
+        // at 40 ms, still inside the first grid interval
+        let speed = |j: usize| e[j].state().omega;
+        let drop = speed(2) - speed(0);
+        let expected = torque * 0.028 / marine_diesel::params::SHAFT_INERTIA;
+        println!("{model:?}: exact scheme slowed by {drop:.3e} rad/s (torque/J x 28 ms = {expected:.3e}), grid by {:.1e}", speed(4) - speed(3));
+        assert!(
+            (drop / expected - 1.0).abs() < 0.2,
+            "{drop} against {expected}"
+        );
+        assert_eq!(
+            speed(3).to_bits(),
+            speed(4).to_bits(),
+            "grid: held to the next point"
+        );
+    }
+}

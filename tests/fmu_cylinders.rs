@@ -138,6 +138,9 @@ fn enumeration_parameters_take_their_items_only() {
     assert_eq!(i.set_int(&[coupling, model], &[1, 2]), OK);
     assert_eq!((i.int("cylinderModel"), i.int("cylinderCoupling")), (2, 1));
     assert_eq!(i.set_int(&[vr("fuelIndex")], &[1]), ERROR, "a Real");
+    assert_eq!(i.set_int(&[vr("inputSampling")], &[2]), ERROR);
+    assert_eq!(i.set_int(&[vr("inputSampling")], &[1]), OK);
+    assert_eq!(i.int("inputSampling"), 1);
     assert_eq!(i.exit_init(), OK);
     // fixed parameters: not settable once initialized
     assert_eq!(i.set_int(&[model], &[0]), ERROR);

@@ -17,6 +17,7 @@
 
 use super::units::Quantity;
 use crate::engine_cylinders::{CylinderCoupling, CylinderModel, CylinderQuantity};
+use crate::input_sampling::InputSampling;
 use crate::params::limits;
 use crate::{Engine, EngineParams};
 use std::collections::HashMap;
@@ -233,9 +234,28 @@ pub static CYLINDER_COUPLING: EnumType = EnumType {
     ],
 };
 
+/// `inputSampling`: when the engine reads its inputs.
+pub static INPUT_SAMPLING: EnumType = EnumType {
+    name: "InputSampling",
+    items: &[
+        (
+            "grid",
+            0,
+            "At the points of the engine's 50 ms integration grid; communication points \
+             between them are interpolated (fastest)",
+        ),
+        (
+            "communicationPoint",
+            1,
+            "At every communication point: an integration step ends at each (up to 25 x the \
+             cost at 2 ms steps)",
+        ),
+    ],
+};
+
 /// The Enumeration types the table uses, in the order the model description lists them.
-pub fn enum_types() -> [&'static EnumType; 2] {
-    [&CYLINDER_MODEL, &CYLINDER_COUPLING]
+pub fn enum_types() -> [&'static EnumType; 3] {
+    [&CYLINDER_MODEL, &CYLINDER_COUPLING, &INPUT_SAMPLING]
 }
 
 /// Number of cylinders the indexed names run over.
@@ -598,6 +618,21 @@ fn build() -> Table {
         |e, v| {
             if let Some(c) = u64::try_from(v).ok().and_then(CylinderCoupling::from_code) {
                 e.params.cylinder_coupling = c;
+            }
+        },
+    ));
+
+    t.push(enum_param(
+        20,
+        "inputSampling",
+        "When inputs take effect: grid (held from one point of the 50 ms integration grid to \
+         the next, up to 50 ms late; fastest) or communicationPoint (at the communication \
+         point they are set at)",
+        &INPUT_SAMPLING,
+        |e| e.params.input_sampling.code() as i32,
+        |e, v| {
+            if let Some(m) = u64::try_from(v).ok().and_then(InputSampling::from_code) {
+                e.params.input_sampling = m;
             }
         },
     ));
