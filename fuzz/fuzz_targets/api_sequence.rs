@@ -74,12 +74,22 @@ fuzz_target!(|data: &[u8]| {
                 }
                 7 => {
                     let vrs = [vr(&mut b)];
-                    fmi2SetBoolean(c, vrs.as_ptr(), 1, [i32::from(b.u8() & 1)].as_ptr())
+                    if b.u8() & 1 == 0 {
+                        fmi2SetBoolean(c, vrs.as_ptr(), 1, [i32::from(b.u8() & 1)].as_ptr())
+                    } else {
+                        // Enumerations: items and numbers that are none
+                        let v = i32::from(b.u8() % 6) - 2;
+                        fmi2SetInteger(c, vrs.as_ptr(), 1, [v].as_ptr())
+                    }
                 }
                 8 => {
                     let vrs = [vr(&mut b), vr(&mut b)];
                     let mut out = [0; 2];
-                    fmi2GetBoolean(c, vrs.as_ptr(), 2, out.as_mut_ptr())
+                    if b.u8() & 1 == 0 {
+                        fmi2GetBoolean(c, vrs.as_ptr(), 2, out.as_mut_ptr())
+                    } else {
+                        fmi2GetInteger(c, vrs.as_ptr(), 2, out.as_mut_ptr())
+                    }
                 }
                 9 => fmi2Terminate(c),
                 10 => fmi2Reset(c),
