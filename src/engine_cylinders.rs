@@ -69,7 +69,7 @@ use crate::cylinder::{BankFlows, Boundary, CycleResult, CylinderBank, CylinderPa
 use crate::engine::{Engine, RackMode};
 use crate::mean_cylinder::CylinderPoint;
 use crate::params::*;
-use crate::snapshot::{Slots, Snapshot};
+use crate::snapshot::{visit_code, Slots, Snapshot};
 use crate::{friction, propeller, shaft};
 use std::f64::consts::PI;
 
@@ -144,23 +144,15 @@ impl CylinderCoupling {
 
 impl Snapshot for CylinderModel {
     fn visit(&mut self, s: &mut dyn Slots) {
-        let mut c = self.code();
-        s.u64(&mut c);
-        match CylinderModel::from_code(c) {
-            Some(m) => *self = m,
-            None => s.invalid("cylinder model code"),
-        }
+        let (code, from) = (CylinderModel::code, CylinderModel::from_code);
+        visit_code(self, s, code, from, "cylinder model code");
     }
 }
 
 impl Snapshot for CylinderCoupling {
     fn visit(&mut self, s: &mut dyn Slots) {
-        let mut c = self.code();
-        s.u64(&mut c);
-        match CylinderCoupling::from_code(c) {
-            Some(m) => *self = m,
-            None => s.invalid("cylinder coupling code"),
-        }
+        let (code, from) = (CylinderCoupling::code, CylinderCoupling::from_code);
+        visit_code(self, s, code, from, "cylinder coupling code");
     }
 }
 

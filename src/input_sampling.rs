@@ -3,7 +3,7 @@
 //! reference scheme: an RK4 step ends at each communication point). See engine.rs, "The
 //! integration grid", for what each costs and how far they differ.
 
-use crate::snapshot::{Slots, Snapshot};
+use crate::snapshot::{visit_code, Slots, Snapshot};
 
 /// Input sampling of `Engine::step` (FMU `inputSampling`: 0, 1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -36,12 +36,8 @@ impl InputSampling {
 
 impl Snapshot for InputSampling {
     fn visit(&mut self, s: &mut dyn Slots) {
-        let mut c = self.code();
-        s.u64(&mut c);
-        match InputSampling::from_code(c) {
-            Some(m) => *self = m,
-            None => s.invalid("input sampling code"),
-        }
+        let (code, from) = (InputSampling::code, InputSampling::from_code);
+        visit_code(self, s, code, from, "input sampling code");
     }
 }
 

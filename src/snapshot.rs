@@ -17,6 +17,23 @@ pub trait Snapshot {
     fn visit(&mut self, s: &mut dyn Slots);
 }
 
+/// Visit an enum stored as its integer code: written as `code(*v)`, read back through `from`;
+/// a code that names no variant makes the read fail with `what`.
+pub fn visit_code<T: Copy>(
+    v: &mut T,
+    s: &mut dyn Slots,
+    code: fn(T) -> u64,
+    from: fn(u64) -> Option<T>,
+    what: &'static str,
+) {
+    let mut c = code(*v);
+    s.u64(&mut c);
+    match from(c) {
+        Some(m) => *v = m,
+        None => s.invalid(what),
+    }
+}
+
 impl Snapshot for f64 {
     fn visit(&mut self, s: &mut dyn Slots) {
         s.f64(self)
