@@ -1,8 +1,8 @@
-//! The README quotes the program: its steady-state table and its variable table are the ones
-//! the code produces now.
+//! The README quotes the program: its steady-state table, its Table 2 comparison and its
+//! variable table are the ones the code produces now.
 
 use marine_diesel::fmi::docs::markdown;
-use marine_diesel::report::steady_table;
+use marine_diesel::report::{indicator, steady_table};
 use marine_diesel::EngineParams;
 
 fn block<'a>(readme: &'a str, name: &str) -> &'a str {
@@ -35,5 +35,14 @@ fn readme_variable_table_is_the_fmus() {
     assert!(
         block(&readme(), "variables") == markdown(),
         "README's variable table is stale; run cargo run --bin package-fmu -- --variables-markdown"
+    );
+}
+
+#[test]
+fn readme_table2_is_the_programs() {
+    let (expected, _) = indicator();
+    assert!(
+        block(&readme(), "table2") == expected,
+        "README's Table 2 is stale; run cargo run --release --bin indicator (out/table2.md):\n{expected}"
     );
 }
