@@ -64,6 +64,9 @@ use std::f64::consts::PI;
 /// Fixed internal sub-step, s.
 pub const SUB_STEP: f64 = 0.05;
 
+/// A shaft slower than this has stopped, rad/s (1e-5 rpm: a degree of crank angle in 30 min).
+const SHAFT_AT_REST: f64 = 1e-6;
+
 /// What the user drives: SI units.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Inputs {
@@ -219,6 +222,11 @@ impl State {
     #[inline]
     fn guard(&mut self) {
         self.omega = finite_or(self.omega, 0.0).clamp(0.0, SHAFT_SPEED_MAX);
+        if self.omega < SHAFT_AT_REST {
+            // the friction's Coulomb part ramps to zero with the speed, so a coasting shaft
+            // would approach rest only exponentially; below this it has stopped
+            self.omega = 0.0;
+        }
         self.theta = finite_or(self.theta, 0.0).rem_euclid(2.0 * PI);
         self.omega_tc = finite_or(self.omega_tc, 0.0).clamp(0.0, TC_SPEED_MAX);
         self.p_im = finite_or(self.p_im, 1.0e5).clamp(P_MIN, P_MAX);

@@ -251,15 +251,14 @@ fn fuel_cut_runs_the_engine_down() {
 /// surging compressor, slowly (0.27 bar above ambient 50 s after the cut, 0.02 bar after 10 min):
 /// with the shaft at rest no air leaves through the cylinders in the mean value model, where a
 /// real receiver also vents within seconds through the ports of cylinders stopped with their
-/// exhaust valve open. The shaft speed decays exponentially near rest (the Coulomb part of the
-/// friction ramps to zero with the speed), so it is compared against a tiny speed, not zero.
+/// exhaust valve open.
 #[test]
 fn scavenge_receiver_vents_to_ambient_at_standstill() {
     let mut e = Engine::new(governor_off());
     e.inputs.fuel_index = 0.0;
     run(&mut e, 600.0, 0.1, "fuel cut to standstill", |_| {});
     let o = e.outputs();
-    assert!(o.shaft_speed < 1e-9, "{} rad/s", o.shaft_speed);
+    assert_eq!(o.shaft_speed, 0.0);
     let excess = o.scavenge_pressure - e.params.ambient_pressure;
     assert!(
         excess.abs() < 0.05e5,
