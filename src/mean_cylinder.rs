@@ -29,7 +29,7 @@ pub struct CylinderPoint {
 /// Volumetric (delivery) coefficient eta_v of (1) at shaft speed `omega`.
 #[inline]
 pub fn eta_v(omega: f64) -> f64 {
-    // the quadratic is held at its peak below the speed where it peaks (about 82 rpm)
+    // the quadratic is held at its peak below the speed where it peaks (about 81 rpm)
     let x_peak = -ETA_V_SLOPE / (2.0 * ETA_V_CURVE);
     let x = (1.0 - omega.max(0.0) * (1.0 / MCR_SPEED)).min(x_peak);
     ETA_V * (1.0 + ETA_V_SLOPE * x + ETA_V_CURVE * x * x)
@@ -97,6 +97,23 @@ mod tests {
         assert!(c.alpha > 1.8 && c.alpha < 2.6, "alpha {}", c.alpha);
         assert!(c.eta_i > 0.48 && c.eta_i < 0.56, "eta_i {}", c.eta_i);
         assert!(c.exhaust_temperature > 600.0 && c.exhaust_temperature < 750.0);
+    }
+
+    #[test]
+    fn delivery_rises_towards_part_load_and_holds_below_its_peak() {
+        let rpm = PI / 30.0;
+        let mut last = eta_v(110.0 * rpm);
+        for n in (0..=105).rev() {
+            let e = eta_v(f64::from(n) * rpm);
+            assert!(
+                e >= last - 1e-12 && e.is_finite(),
+                "{n} rpm: {e} after {last}"
+            );
+            last = e;
+        }
+        // held: dead slow and standstill pass as much air per cycle as the peak (~81 rpm)
+        assert_eq!(eta_v(0.0), eta_v(60.0 * rpm));
+        assert!(eta_v(0.0) > 1.1 * eta_v(MCR_SPEED));
     }
 
     #[test]

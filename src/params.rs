@@ -40,7 +40,7 @@ pub const FUEL_PER_CYCLE_REF: f64 = 0.05591;
 /// gas at MCR; MAN B&W project guide figure for the S60MC: 8.5-9 kg/kWh).
 ///
 /// eta_v = ETA_V (1 + ETA_V_SLOPE x + ETA_V_CURVE x^2), x = 1 - n / 105 rpm, held at its peak
-/// (about 82 rpm) below. The three constants are fitted to the crank-angle cylinders: the air
+/// (about 81 rpm) below. The three constants are fitted to the crank-angle cylinders: the air
 /// their ports and valve pass in closed coupling, settled on the propeller law at 50, 75 and
 /// 100 % load, divided by p_im Vd / (R T_im) per cycle. Their flow follows the scavenging
 /// pressure drop p_scav - p_exh, which rises and falls with the turbocharger's part-load
