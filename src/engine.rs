@@ -135,6 +135,26 @@ pub struct Outputs {
     pub mechanical_efficiency: f64, // -, brake / indicated (0 when not firing)
 }
 
+impl Outputs {
+    /// Powers, SFOC and mechanical efficiency from the torques and the fuel flow at shaft speed
+    /// `omega` (shared by the grid points and the interpolated communication points).
+    #[inline]
+    fn derive_powers(&mut self, omega: f64) {
+        self.brake_power = self.brake_torque * omega;
+        self.indicated_power = self.indicated_torque * omega;
+        self.sfoc = if self.brake_power > 1.0e3 {
+            self.fuel_mass_flow / self.brake_power
+        } else {
+            0.0
+        };
+        self.mechanical_efficiency = if self.indicated_torque > 0.0 {
+            self.brake_torque / self.indicated_torque
+        } else {
+            0.0
+        };
+    }
+}
+
 impl Snapshot for Outputs {
     fn visit(&mut self, s: &mut dyn Slots) {
         let o = self;
@@ -858,17 +878,10 @@ impl Engine {
         o.indicated_torque = a.cyl.torque;
         o.friction_torque = a.friction;
         o.brake_torque = a.cyl.torque - a.friction;
-        o.brake_power = o.brake_torque * x.omega;
-        o.indicated_power = a.cyl.torque * x.omega;
         o.load_torque_total = a.load;
         o.bmep = o.brake_torque * 2.0 * PI * NST / (N_CYL * VD);
         o.fuel_mass_flow = a.cyl.fuel_flow;
         o.fuel_per_cycle = a.cyl.fuel_per_cycle;
-        o.sfoc = if o.brake_power > 1.0e3 {
-            a.cyl.fuel_flow / o.brake_power
-        } else {
-            0.0
-        };
         o.fuel_index_actual = a.rack;
         o.scavenge_pressure = x.p_im;
         o.scavenge_temperature = x.t_im;
@@ -895,11 +908,7 @@ impl Engine {
         o.turbine_efficiency = turb.efficiency;
         o.turbine_expansion_ratio = turb.expansion_ratio;
         o.blower_pressure_rise = a.dp_blower;
-        o.mechanical_efficiency = if a.cyl.torque > 0.0 {
-            o.brake_torque / a.cyl.torque
-        } else {
-            0.0
-        };
+        o.derive_powers(x.omega);
     }
 
     /// Whether the integration grid is consistent with the engine's time; the look-ahead's
@@ -994,18 +1003,7 @@ fn interpolate_outputs(o: &mut Outputs, a: &Outputs, b: &Outputs, s: f64, x: &St
     o.scavenge_temperature = x.t_im;
     o.exhaust_receiver_pressure = x.p_em;
     o.exhaust_receiver_temperature = x.t_em;
-    o.brake_power = o.brake_torque * x.omega;
-    o.indicated_power = o.indicated_torque * x.omega;
-    o.sfoc = if o.brake_power > 1.0e3 {
-        o.fuel_mass_flow / o.brake_power
-    } else {
-        0.0
-    };
-    o.mechanical_efficiency = if o.indicated_torque > 0.0 {
-        o.brake_torque / o.indicated_torque
-    } else {
-        0.0
-    };
+    o.derive_powers(x.omega);
     o.blower_on = a.blower_on;
     o.surge = a.surge;
     o.overspeed_trip = a.overspeed_trip;
