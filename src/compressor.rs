@@ -78,7 +78,7 @@ pub fn corrected_speed(omega_tc: f64, inlet: &Inlet) -> f64 {
 ///   m(nu, h) = m(NU_FLOOR, h) - (1 - nu/NU_FLOOR) m(NU_FLOOR, 0).
 /// * h < 0 (pi < 1, the engine sucks through the compressor, e.g. at a start with the rotor
 ///   still at rest): a linear resistance m = m(nu, 0) + MAP_SUCTION_SLOPE (-h). Its slope
-///   (~6 kg/s per 0.05 bar) is as open as the RK4 sub-step allows for the scavenge receiver
+///   (~6 kg/s per 0.05 bar) is as open as the integrator's sub-step allows for the scavenge receiver
 ///   (|lambda h| ~ 1).
 pub fn map(nu: f64, h: f64, inlet: &Inlet) -> MapPoint {
     if h < 0.0 {

@@ -1,15 +1,19 @@
 //! The whole engine: the mean value model advanced in time, with the crank-angle cylinders
 //! sub-stepped in the same loop (engine_cylinders.rs).
 //!
-//! Integration: classical fourth-order Runge-Kutta at a fixed sub-step `SUB_STEP` = 50 ms.
-//! Why RK4 at 50 ms: the MVEM is not stiff once the turbine's flow function is linearised near
+//! Integration: the third-order Runge-Kutta pair of Bogacki and Shampine (1989) at a fixed
+//! sub-step `SUB_STEP` = 50 ms. Its fourth stage is the derivative at the step's end, which the
+//! grid below needs anyway (for the Hermite interpolation and the outputs) and which is the
+//! next step's first stage: three new evaluations per sub-step, where classical RK4 took four.
+//! Why 50 ms: the MVEM is not stiff once the turbine's flow function is linearised near
 //! pi_t = 1 (turbine.rs). The largest |eigenvalue| of its Jacobian, computed at settled points
 //! from 16 to 110 rpm (test `sub_step_is_stable_everywhere`), runs from ~5 1/s at MCR
 //! (exhaust receiver emptying through the turbine) and ~11 1/s with the governor loop closed
-//! at part load to ~25 1/s at dead slow (turbine near pi_t = 1), so |lambda h| <= 1.25
-//! against RK4's stability limit of 2.78.
-//! Against a 10x finer step the error of a hard manoeuvre is < 0.01 rpm, < 30 Pa, < 0.05 K
-//! (test `sub_step_is_accurate`), far below the model's own error. Discrete states (blower
+//! at part load to ~25 1/s at dead slow (turbine near pi_t = 1), so |lambda h| <= 1.26
+//! against the method's real stability limit of 2.51; the test holds every damped mode damped
+//! at a 1.5 x longer step. Against a 10x finer step the error of a hard manoeuvre is
+//! < 0.02 rpm, < 30 Pa, < 0.3 K (test `sub_step_is_accurate`; RK4 gave 0.006 rpm, 5 Pa,
+//! 0.03 K), far below the model's own error. Discrete states (blower
 //! hysteresis, overspeed trip, reversing gear) switch between sub-steps, so the derivative
 //! within a sub-step is a continuous function; the overspeed trip is the exception: a sub-step
 //! in which the speed crosses the trip speed is taken in two at the crossing, the fuel cut from
@@ -39,18 +43,18 @@
 //! hold of up to one sub-step (50 ms). That suits setpoint and fuel-index steps (a delay of
 //! < 50 ms against a governor and turbocharger reacting in seconds) and a propeller model
 //! coupled at 2 ms (its torque sampled at 20 Hz; the shaft's time constant is seconds).
-//! Measured against the reference scheme `step_exact` (an RK4 step ending at every
+//! Measured against the reference scheme `step_exact` (a sub-step ending at every
 //! communication point, inputs read at every call) at 2 ms communication steps (test
 //! `interpolation_error_against_the_exact_scheme`): the paper's setpoint manoeuvre differs by
-//! 0.013 rpm, 4 Pa of scavenge pressure, 0.22 K of exhaust receiver temperature, and brake
-//! power by 2.4 % of MCR for the 50 ms after each setpoint step (the hold); a load torque
-//! step followed by a +-5 % ripple at 1.75 Hz fed every 2 ms differs by 0.14 rpm, 281 Pa,
+//! 0.029 rpm, 23 Pa of scavenge pressure, 0.67 K of exhaust receiver temperature, and brake
+//! power by 2.1 % of MCR for the 50 ms after each setpoint step (the hold); a load torque
+//! step followed by a +-5 % ripple at 1.75 Hz fed every 2 ms differs by 0.14 rpm, 285 Pa,
 //! 3.5 K and 1.9 % of MCR power. With constant inputs the states at the grid points do not
 //! depend on the communication step at all, bit for bit (test
 //! `grid_points_do_not_depend_on_the_communication_step`). The look-ahead is part of the
-//! engine's state (snapshots restore it bit for bit). Cost: four derivative evaluations per
+//! engine's state (snapshots restore it bit for bit). Cost: three derivative evaluations per
 //! sub-step and a few dozen multiplications per communication point, where stepping to each
-//! communication point cost five evaluations per call (25 x more at 2 ms).
+//! communication point costs four evaluations per call (25 x more at 2 ms).
 //!
 //! Where inputs must act at the communication point they are set at (a master that steps in
 //! load torque or needs the exact response to it), `EngineParams::input_sampling =
@@ -593,7 +597,7 @@ impl Engine {
         self.time = t_end;
     }
 
-    /// The reference scheme (the engine's stepping before the integration grid): RK4 sub-steps
+    /// The reference scheme (the engine's stepping before the integration grid): sub-steps
     /// of `SUB_STEP` plus one shorter remainder ending exactly at the communication point, the
     /// outputs refreshed there, inputs sampled at each call. It costs up to 25 x more at short
     /// steps and serves to measure the grid's interpolation. Called mid grid interval it
@@ -630,7 +634,7 @@ impl Engine {
 
     /// Take the sub-step from the grid point t0 to t1 with the inputs as they are now; keep
     /// both ends for the interpolation. The outputs at t0 are those of the new inputs (the
-    /// derivatives at t0 are RK4's first stage: unchanged inputs and parameters reuse the
+    /// derivatives at t0 are the integrator's first stage: unchanged inputs and parameters reuse the
     /// ones computed at the end of the last look-ahead).
     fn look_ahead(&mut self) {
         let g = &self.grid;
@@ -743,15 +747,15 @@ impl Engine {
         &self.x
     }
 
-    /// One RK4 sub-step of length `h`, then the discrete switches.
+    /// One sub-step of length `h` (`bs3`), then the discrete switches.
     pub(crate) fn sub_step(&mut self, h: f64, mode: RackMode) -> State {
         self.sub_step_from(h, mode, None)
     }
 
-    /// `sub_step` with RK4's first stage `k1` when it is known (the derivatives at the state).
+    /// `sub_step` with the first stage `k1` when it is known (the derivatives at the state).
     pub(crate) fn sub_step_from(&mut self, h: f64, mode: RackMode, k1: Option<State>) -> State {
         let x0 = self.x;
-        let (k1, x) = self.rk4(&x0, h, mode, k1);
+        let (k1, x) = self.bs3(&x0, h, mode, k1);
         let demand = finite_or(self.inputs.fuel_index, 0.0);
         let (n0, n1) = (x0.omega.abs(), x.omega.abs());
         let trips = !self.overspeed_trip && governor::overspeed(false, n1, demand);
@@ -760,10 +764,10 @@ impl Engine {
             // crossing (speed linear over the sub-step), the fuel cut from there, so that the
             // overshoot does not depend on the sub-step length.
             let s = ((OVERSPEED_TRIP - n0) / (n1 - n0)).clamp(0.0, 1.0);
-            let (_, xa) = self.rk4(&x0, s * h, mode, Some(k1));
+            let (_, xa) = self.bs3(&x0, s * h, mode, Some(k1));
             self.x = xa;
             self.overspeed_trip = true;
-            let (_, xb) = self.rk4(&xa, (1.0 - s) * h, mode, None);
+            let (_, xb) = self.bs3(&xa, (1.0 - s) * h, mode, None);
             self.x = xb;
         } else {
             self.x = x;
@@ -805,20 +809,20 @@ impl Engine {
         }
     }
 
-    /// One classical RK4 step of `h` from `x0` (guarded); `k1`: the first stage if known.
-    /// Returns (first stage, end state).
+    /// One Bogacki-Shampine step of `h` from `x0` (guarded); `k1`: the first stage if known.
+    /// Returns (first stage, end state). The method's fourth stage, the derivative at the end
+    /// state, is the caller's (the outputs there, the next step's first stage):
+    /// k2 = f(x0 + h/2 k1), k3 = f(x0 + 3h/4 k2), x1 = x0 + h (2/9 k1 + 1/3 k2 + 4/9 k3).
     #[inline]
-    fn rk4(&self, x0: &State, h: f64, mode: RackMode, k1: Option<State>) -> (State, State) {
+    fn bs3(&self, x0: &State, h: f64, mode: RackMode, k1: Option<State>) -> (State, State) {
         let sr = Surroundings::of(&self.params, &self.inputs);
         let k1 = k1.unwrap_or_else(|| self.derivatives_in(&sr, x0, mode).0);
         let (k2, _) = self.derivatives_in(&sr, &x0.axpy(0.5 * h, &k1), mode);
-        let (k3, _) = self.derivatives_in(&sr, &x0.axpy(0.5 * h, &k2), mode);
-        let (k4, _) = self.derivatives_in(&sr, &x0.axpy(h, &k3), mode);
+        let (k3, _) = self.derivatives_in(&sr, &x0.axpy(0.75 * h, &k2), mode);
         let mut x = *x0;
-        x = x.axpy(h / 6.0, &k1);
-        x = x.axpy(h / 3.0, &k2);
-        x = x.axpy(h / 3.0, &k3);
-        x = x.axpy(h / 6.0, &k4);
+        x = x.axpy(h * (2.0 / 9.0), &k1);
+        x = x.axpy(h * (1.0 / 3.0), &k2);
+        x = x.axpy(h * (4.0 / 9.0), &k3);
         x.guard();
         // the shaft does not run through rest against its cams: it stops there
         let cams = self.cams();
@@ -1235,8 +1239,8 @@ mod tests {
         }
     }
 
-    /// Largest |eigenvalue| of the numerical Jacobian of the derivative at the engine's state.
-    fn spectral_radius(e: &Engine) -> f64 {
+    /// The eigenvalues of the numerical Jacobian of the derivative at the engine's state.
+    fn eigenvalues(e: &Engine) -> Vec<nalgebra::Complex<f64>> {
         let x0 = to_vec(e.state());
         let mut j = DMatrix::<f64>::zeros(8, 8);
         for c in 0..8 {
@@ -1251,14 +1255,19 @@ mod tests {
                 j[(r, c)] = (fp[r] - fm[r]) / (2.0 * d);
             }
         }
-        j.complex_eigenvalues()
-            .iter()
-            .map(|l| l.norm())
-            .fold(0.0, f64::max)
+        j.complex_eigenvalues().iter().copied().collect()
     }
 
-    /// The sub-step sits well inside RK4's stability region (|lambda h| < 2.78 on the real
-    /// axis) at every operating point, with the governor on and off.
+    /// The amplification factor of the Bogacki-Shampine step for y' = lambda y at z = lambda h
+    /// (every three-stage third-order method has it).
+    fn amplification(z: nalgebra::Complex<f64>) -> f64 {
+        (1.0 + z + z * z / 2.0 + z * z * z / 6.0).norm()
+    }
+
+    /// The sub-step sits well inside the integrator's stability region at every operating
+    /// point, with the governor on and off: a sub-step 1.5 x longer would still damp every mode
+    /// the engine damps (|R(1.5 lambda h)| < 1 for each eigenvalue lambda of the Jacobian with
+    /// a negative real part).
     #[test]
     fn sub_step_is_stable_everywhere() {
         let rpm = PI / 30.0;
@@ -1271,14 +1280,30 @@ mod tests {
                     ..EngineParams::default()
                 };
                 let e = Engine::new(params);
-                let rho = spectral_radius(&e);
+                let l = eigenvalues(&e);
+                // the fastest mode, the one a longer step would lose first
+                let fastest = l
+                    .iter()
+                    .copied()
+                    .fold(l[0], |a, b| if b.norm() > a.norm() { b } else { a });
+                let rho = fastest.norm();
+                // every damped mode stays damped (a slow mode the engine itself does not damp,
+                // e.g. +0.07 1/s at 16 rpm on the propeller law without the governor, is no
+                // matter of the integrator)
+                let r = l
+                    .iter()
+                    .filter(|l| l.re < 0.0)
+                    .map(|&l| amplification(l * (1.5 * SUB_STEP)))
+                    .fold(0.0, f64::max);
                 eprintln!(
-                    "governor {gov}, {n} rpm: max |lambda| = {rho:.2} 1/s, |lambda| h = {:.2}",
-                    rho * SUB_STEP
+                    "governor {gov}, {n} rpm: max |lambda| = {rho:.2} 1/s, |lambda| h = {:.2}, \
+                     |R(1.5 lambda h)| = {:.3} for it, <= {r:.6} for all",
+                    rho * SUB_STEP,
+                    amplification(fastest * (1.5 * SUB_STEP)),
                 );
-                worst = worst.max(rho * SUB_STEP);
+                worst = worst.max(r);
             }
         }
-        assert!(worst < 2.0, "|lambda| h = {worst}");
+        assert!(worst <= 1.0, "|R| = {worst}");
     }
 }

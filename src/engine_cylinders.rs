@@ -27,7 +27,7 @@
 //!      real;
 //!   3. the bank's flows, as moving means over the last firing interval (scavenge air out of
 //!      the scavenge receiver, exhaust mass and enthalpy into the exhaust receiver), replace
-//!      MVEM (1) and (6) in an RK4 sub-step of the air path (turbocharger, receivers, governor
+//!      MVEM (1) and (6) in a sub-step of the air path (turbocharger, receivers, governor
 //!      integral) with the shaft held; the bank's torque, as the same moving mean, replaces
 //!      (5) in the outputs (indicated and brake torque and power; the per-cylinder tangential
 //!      forces are instantaneous). The moving mean keeps the receivers mean-value states, as the MVEM's are:
@@ -43,7 +43,7 @@
 //!   kRT/V ~ 1.8e4), so |lambda h| ~ 0.45 at h = 50 ms: stable, and in steady state no error
 //!   (the frozen flows are the cycle means). Measured against 10 ms communication steps (5x
 //!   finer splitting) on a 83.3 -> 95.5 rpm step, test `closed_coupling_splitting_error`.
-//!   A finer coupling would cost an RK4 evaluation per crank step; the shaft, which carries
+//!   A finer coupling would cost an MVEM derivative per crank step; the shaft, which carries
 //!   the ripple, is the one state resolved in crank angle. Friction and propeller torque are
 //!   evaluated at the instantaneous speed.
 //!
@@ -743,7 +743,7 @@ impl Engine {
             let acc = shaft::acceleration(omega, cams * (f.torque + t_air), t_f, load, cams);
             let mut omega1 = (omega + dt * acc).clamp(-SHAFT_SPEED_MAX, SHAFT_SPEED_MAX);
             if omega * cams >= 0.0 && omega1 * cams < 0.0 {
-                // not through rest against the cams (engine.rs, rk4)
+                // not through rest against the cams (engine.rs, bs3)
                 omega1 = 0.0;
             }
             let slot = (means.ring_pos as usize) % RING;

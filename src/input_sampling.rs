@@ -1,6 +1,6 @@
 //! When the engine reads its inputs: at the points of its own 50 ms integration grid (fast;
 //! a change between grid points acts from the next one) or at every communication point (the
-//! reference scheme: an RK4 step ends at each communication point). See engine.rs, "The
+//! reference scheme: a sub-step ends at each communication point). See engine.rs, "The
 //! integration grid", for what each costs and how far they differ.
 
 use crate::snapshot::{visit_code, Slots, Snapshot};

@@ -21,7 +21,7 @@
 //! The admission is integrated in crank angle (`POINTS` points, Heun's method, the mass limited to what
 //! fills the cylinder to the supply pressure, so that at rest the cylinder is filled to it and
 //! the torque is the static one). Below the cut-out speed the distributor admits air; it is
-//! faded out over `CUT_OUT_RAMP` above it so that the derivative stays continuous for RK4.
+//! faded out over `CUT_OUT_RAMP` above it so that the derivative stays continuous for the integrator.
 //! Valve area and admission end are estimates (no drawing of this engine's starting valves is
 //! published): a 50 mm seat with a discharge coefficient of 0.6, admission to 110 deg ATDC,
 //! before the exhaust valve opens at ~119 deg. The air's torque at rest is about that of MCR

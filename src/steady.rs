@@ -2,7 +2,7 @@
 //! the air path (turbocharger, receivers) settle around it.
 //!
 //! The shaft speed and governor integral are frozen; the other states are integrated with the
-//! normal RK4 sub-step while the rack is corrected between sub-steps by the torque balance
+//! normal sub-step while the rack is corrected between sub-steps by the torque balance
 //! rack <- rack (T_f + T_load) / T_i (relaxed). When it has converged the governor integral is
 //! set so the PI output is that rack at zero error, and with the governor off the fuel index
 //! input is set to it, so the engine stays where it was put.

@@ -86,7 +86,7 @@ fn step_splits_into_whole_sub_steps_and_a_remainder() {
 
 /// The sub-step is accurate: a manoeuvre at the internal sub-step matches one integrated at a
 /// 10x finer step (the reference scheme `step_exact` takes a step shorter than SUB_STEP as one
-/// RK4 step of that length).
+/// step of that length).
 #[test]
 fn sub_step_is_accurate() {
     let run = |dt: f64| {

@@ -71,7 +71,7 @@ fn grid_points_do_not_depend_on_the_communication_step() {
     }
 }
 
-/// Error of the interpolation against the reference scheme (`step_exact`: an RK4 step ending
+/// Error of the interpolation against the reference scheme (`step_exact`: a sub-step ending
 /// at every communication point, inputs read at every call) at 2 ms communication steps, on
 /// the paper's manoeuvre (setpoint steps 105 -> 83.3 -> 95.5 rpm) and on a step in load torque
 /// fed every 2 ms (a propeller model's coupling). Both schemes differ in two ways: the grid
