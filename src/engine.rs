@@ -61,6 +61,7 @@
 //! CommunicationPoint` (FMU `inputSampling = communicationPoint`) makes `step` the reference
 //! scheme `step_exact`, at its cost.
 
+use crate::hermite::Cubic;
 use crate::params::*;
 use crate::snapshot::{Slots, Snapshot};
 use crate::{blower, compressor, friction, gas, governor, intercooler, mean_cylinder};
@@ -106,51 +107,56 @@ impl Default for Inputs {
 }
 
 /// Everything the engine reports, SI units, refreshed at the end of every `step`.
+/// (`repr(C)`: the fields that go linearly between grid points come first, side by side in
+/// `interpolate_outputs`'s order, so that the compiler does them in vector registers.)
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[repr(C)]
 pub struct Outputs {
+    // --- linear between grid points ---
+    pub brake_torque: f64,                   // N·m
+    pub indicated_torque: f64,               // N·m
+    pub friction_torque: f64,                // N·m
+    pub load_torque_total: f64,              // N·m, external + propeller law
+    pub bmep: f64,                           // Pa
+    pub fuel_mass_flow: f64,                 // kg/s
+    pub fuel_per_cycle: f64,                 // kg per cylinder per cycle
+    pub fuel_index_actual: f64,              // rack after governor and limiters, -
+    pub turbine_outlet_temperature: f64,     // K
+    pub compressor_pressure_ratio: f64,      // -
+    pub compressor_mass_flow: f64,           // kg/s
+    pub compressor_efficiency: f64,          // -
+    pub turbine_mass_flow: f64,              // kg/s
+    pub cylinder_air_flow: f64,              // kg/s
+    pub excess_air_ratio: f64,               // -
+    pub indicated_efficiency: f64,           // -
+    pub exhaust_gas_flow: f64,               // kg/s, cylinders to exhaust receiver (air + fuel)
+    pub cylinder_exhaust_temperature: f64,   // K, gas leaving the cylinders (6)
+    pub compressor_outlet_temperature: f64,  // K, before the intercooler (8)
+    pub intercooler_outlet_temperature: f64, // K (17), after the blowers when on
+    pub intercooler_pressure_drop: f64,      // Pa (15)
+    pub turbine_efficiency: f64,             // -
+    pub turbine_expansion_ratio: f64,        // -, p_em / p_b
+    pub blower_pressure_rise: f64,           // Pa, auxiliary blowers (0 when off)
+    pub starting_air_torque: f64,            // N·m, in the brake torque
+    pub starting_air_mass_flow: f64,         // kg/s, from the supply
+    // --- the states ---
     pub shaft_speed: f64,                  // rad/s
-    pub brake_torque: f64,                 // N·m
-    pub brake_power: f64,                  // W
-    pub indicated_power: f64,              // W
-    pub indicated_torque: f64,             // N·m
-    pub friction_torque: f64,              // N·m
-    pub load_torque_total: f64,            // N·m, external + propeller law
-    pub bmep: f64,                         // Pa
-    pub fuel_mass_flow: f64,               // kg/s
-    pub fuel_per_cycle: f64,               // kg per cylinder per cycle
-    pub sfoc: f64,                         // kg/J (g/kWh at the edges)
-    pub fuel_index_actual: f64,            // rack after governor and limiters, -
+    pub crank_angle: f64,                  // rad, 0..2π, cylinder 1 TDC = 0
+    pub turbocharger_speed: f64,           // rad/s
     pub scavenge_pressure: f64,            // Pa
     pub scavenge_temperature: f64,         // K
     pub exhaust_receiver_pressure: f64,    // Pa
     pub exhaust_receiver_temperature: f64, // K
-    pub turbine_outlet_temperature: f64,   // K
-    pub turbocharger_speed: f64,           // rad/s
-    pub compressor_pressure_ratio: f64,    // -
-    pub compressor_mass_flow: f64,         // kg/s
-    pub compressor_efficiency: f64,        // -
-    pub turbine_mass_flow: f64,            // kg/s
-    pub cylinder_air_flow: f64,            // kg/s
-    pub excess_air_ratio: f64,             // -
-    pub indicated_efficiency: f64,         // -
-    pub crank_angle: f64,                  // rad, 0..2π, cylinder 1 TDC = 0
+    // --- from the torques and flows at the shaft speed (`derive_powers`) ---
+    pub brake_power: f64,           // W
+    pub indicated_power: f64,       // W
+    pub sfoc: f64,                  // kg/J (g/kWh at the edges)
+    pub mechanical_efficiency: f64, // -, cylinders' brake / indicated (0 when not firing)
+    // --- switches, as at the grid interval's start ---
     pub blower_on: bool,
     pub surge: bool,          // compressor operating left of the surge line (clamped)
     pub overspeed_trip: bool, // fuel cut by the overspeed protection
     pub astern: bool,         // cams (reversing gear) set for astern
-    // --- added by the MVEM (issue 2) ---
-    pub exhaust_gas_flow: f64, // kg/s, cylinders to exhaust receiver (air + fuel)
-    pub cylinder_exhaust_temperature: f64, // K, gas leaving the cylinders (6)
-    pub compressor_outlet_temperature: f64, // K, before the intercooler (8)
-    pub intercooler_outlet_temperature: f64, // K (17), after the blowers when on
-    pub intercooler_pressure_drop: f64, // Pa (15)
-    pub turbine_efficiency: f64, // -
-    pub turbine_expansion_ratio: f64, // -, p_em / p_b
-    pub blower_pressure_rise: f64, // Pa, auxiliary blowers (0 when off)
-    pub mechanical_efficiency: f64, // -, cylinders' brake / indicated (0 when not firing)
-    // --- starting air ---
-    pub starting_air_torque: f64,    // N·m, in the brake torque
-    pub starting_air_mass_flow: f64, // kg/s, from the supply
 }
 
 impl Outputs {
@@ -245,6 +251,35 @@ pub struct State {
 }
 
 impl State {
+    /// The states in their order of declaration.
+    #[inline]
+    pub(crate) fn to_array(self) -> [f64; 8] {
+        [
+            self.omega,
+            self.theta,
+            self.omega_tc,
+            self.p_im,
+            self.t_im,
+            self.p_em,
+            self.t_em,
+            self.gov_integral,
+        ]
+    }
+
+    #[inline]
+    pub(crate) fn from_array(v: [f64; 8]) -> State {
+        State {
+            omega: v[0],
+            theta: v[1],
+            omega_tc: v[2],
+            p_im: v[3],
+            t_im: v[4],
+            p_em: v[5],
+            t_em: v[6],
+            gov_integral: v[7],
+        }
+    }
+
     /// self + h * d
     #[inline]
     fn axpy(&self, h: f64, d: &State) -> State {
@@ -445,6 +480,10 @@ pub(crate) struct Grid {
     /// read are still those it was computed with.
     reusable: bool,
     key1: DerivativeKey,
+    /// The states between the ends (`shape`), not saved: made from them.
+    cubic: Cubic<8>,
+    /// The crank angle turned from t0 to t1, rad.
+    dtheta: f64,
 }
 
 /// Everything besides the state that the derivatives read from the inputs and parameters:
@@ -480,6 +519,30 @@ impl DerivativeKey {
 const GRID_TOL: f64 = 1e-7;
 
 impl Grid {
+    /// The interval's cubic between its ends (made once per look-ahead and after a restore):
+    /// the crank angle from 0 to the angle turned, unwrapped the way the shaft turned (both
+    /// ends are in [0, 2 pi)).
+    fn shape(&mut self) {
+        let (a, b) = (&self.x0, &self.x1);
+        let backwards = a.omega + b.omega < 0.0;
+        let mut dtheta = b.theta - a.theta;
+        if backwards {
+            if dtheta > 0.0 {
+                dtheta -= 2.0 * PI;
+            }
+        } else if dtheta < 0.0 {
+            dtheta += 2.0 * PI;
+        }
+        let a = State { theta: 0.0, ..*a };
+        let b = State {
+            theta: dtheta,
+            ..*b
+        };
+        let (da, db) = (self.d0.to_array(), self.d1.to_array());
+        self.cubic = Cubic::new(&a.to_array(), &da, &b.to_array(), &db, SUB_STEP);
+        self.dtheta = dtheta;
+    }
+
     // (k as i64: the signed conversion is one instruction, the unsigned one a dozen)
     fn t0(&self) -> f64 {
         self.origin + self.k as i64 as f64 * SUB_STEP
@@ -512,6 +575,8 @@ impl Snapshot for Grid {
         {
             s.invalid("cylinder model code of the look-ahead");
         }
+        // derived from the ends
+        self.shape();
     }
 }
 
@@ -659,6 +724,7 @@ impl Engine {
         g.ahead = true;
         g.reusable = true;
         g.key1 = key;
+        g.shape();
     }
 
     /// Move to the end of the look-ahead: t1 becomes the grid point.
@@ -676,40 +742,10 @@ impl Engine {
     /// algebraic outputs linearly; switches keep their value from the interval's start.
     fn interpolate(&mut self, s: f64) {
         let g = &self.grid;
-        let h = SUB_STEP;
-        let (h00, h10, h01, h11) = hermite(s);
-        let herm =
-            |a: f64, da: f64, b: f64, db: f64| h00 * a + h10 * h * da + h01 * b + h11 * h * db;
-        let (a, b) = (&g.x0, &g.x1);
-        let (da, db) = (&g.d0, &g.d1);
-        // crank angle unwrapped over the interval (both ends are in [0, 2 pi)), the way the
-        // shaft turned
-        let backwards = a.omega + b.omega < 0.0;
-        let mut dtheta = b.theta - a.theta;
-        if backwards {
-            if dtheta > 0.0 {
-                dtheta -= 2.0 * PI;
-            }
-        } else if dtheta < 0.0 {
-            dtheta += 2.0 * PI;
-        }
-        let mut x = State {
-            omega: herm(a.omega, da.omega, b.omega, db.omega),
-            theta: herm(0.0, da.theta, dtheta, db.theta),
-            omega_tc: herm(a.omega_tc, da.omega_tc, b.omega_tc, db.omega_tc),
-            p_im: herm(a.p_im, da.p_im, b.p_im, db.p_im),
-            t_im: herm(a.t_im, da.t_im, b.t_im, db.t_im),
-            p_em: herm(a.p_em, da.p_em, b.p_em, db.p_em),
-            t_em: herm(a.t_em, da.t_em, b.t_em, db.t_em),
-            gov_integral: herm(
-                a.gov_integral,
-                da.gov_integral,
-                b.gov_integral,
-                db.gov_integral,
-            ),
-        };
+        let (a, b, dtheta) = (&g.x0, &g.x1, g.dtheta);
+        let mut x = State::from_array(g.cubic.at(s));
         // closed coupling: the shaft ran in crank angle; its speed and angle come from there
-        if let Some((omega, angle)) = self.cyl.shaft_at(s * h) {
+        if let Some((omega, angle)) = self.cyl.shaft_at(s * SUB_STEP) {
             x.omega = omega;
             x.theta = angle;
         }
@@ -1122,19 +1158,6 @@ impl Engine {
     }
 }
 
-/// Cubic Hermite basis at s in [0, 1]: weights of (x0, h x0', x1, h x1').
-#[inline]
-fn hermite(s: f64) -> (f64, f64, f64, f64) {
-    let s2 = s * s;
-    let s3 = s2 * s;
-    (
-        2.0 * s3 - 3.0 * s2 + 1.0,
-        s3 - 2.0 * s2 + s,
-        -2.0 * s3 + 3.0 * s2,
-        s3 - s2,
-    )
-}
-
 /// The outputs at the fraction `s` of the interval from `a` to `b`, in place: the states from
 /// the interpolated state `x`, powers and ratios from the torques and flows, which, with every
 /// other real output, go linearly from `a` to `b`; the switches as in `a`.
@@ -1213,44 +1236,18 @@ mod tests {
     use super::*;
     use nalgebra::DMatrix;
 
-    fn to_vec(x: &State) -> [f64; 8] {
-        [
-            x.omega,
-            x.theta,
-            x.omega_tc,
-            x.p_im,
-            x.t_im,
-            x.p_em,
-            x.t_em,
-            x.gov_integral,
-        ]
-    }
-
-    fn from_vec(v: &[f64; 8]) -> State {
-        State {
-            omega: v[0],
-            theta: v[1],
-            omega_tc: v[2],
-            p_im: v[3],
-            t_im: v[4],
-            p_em: v[5],
-            t_em: v[6],
-            gov_integral: v[7],
-        }
-    }
-
     /// The eigenvalues of the numerical Jacobian of the derivative at the engine's state.
     fn eigenvalues(e: &Engine) -> Vec<nalgebra::Complex<f64>> {
-        let x0 = to_vec(e.state());
+        let x0 = e.state().to_array();
         let mut j = DMatrix::<f64>::zeros(8, 8);
         for c in 0..8 {
             let d = 1e-6 * x0[c].abs().max(1e-3);
             let (mut xp, mut xm) = (x0, x0);
             xp[c] += d;
             xm[c] -= d;
-            let (fp, _) = e.derivatives(&from_vec(&xp), RackMode::Normal);
-            let (fm, _) = e.derivatives(&from_vec(&xm), RackMode::Normal);
-            let (fp, fm) = (to_vec(&fp), to_vec(&fm));
+            let (fp, _) = e.derivatives(&State::from_array(xp), RackMode::Normal);
+            let (fm, _) = e.derivatives(&State::from_array(xm), RackMode::Normal);
+            let (fp, fm) = (fp.to_array(), fm.to_array());
             for r in 0..8 {
                 j[(r, c)] = (fp[r] - fm[r]) / (2.0 * d);
             }

@@ -15,6 +15,7 @@ pub mod fmi;
 pub mod friction;
 pub mod gas;
 pub mod governor;
+pub mod hermite;
 pub mod input_sampling;
 pub mod intercooler;
 pub mod mean_cylinder;
