@@ -353,7 +353,7 @@ fn finite_or(v: f64, fallback: f64) -> f64 {
 /// fuel index, load, setpoint), clamped so that no value can produce NaN, with the
 /// compressor's inlet figures: made once per sub-step, not per evaluation.
 #[derive(Debug, Clone, Copy)]
-struct Surroundings {
+pub(crate) struct Surroundings {
     /// Fuel index 0..RACK_MAX (0 if not a number), external load torque (bounded, 0 if not a
     /// number), speed setpoint (NaN if not a number: the derivatives hold the speed then).
     fuel_index: f64,
@@ -372,7 +372,7 @@ struct Surroundings {
 
 impl Surroundings {
     #[inline]
-    fn of(p: &EngineParams, u: &Inputs) -> Surroundings {
+    pub(crate) fn of(p: &EngineParams, u: &Inputs) -> Surroundings {
         // Parameters and inputs are validated at the FMU boundary; clamp anyway.
         let p_a = finite_or(p.ambient_pressure, 1.0e5).clamp(0.5e5, 1.5e5);
         let t_a = finite_or(p.ambient_temperature, 298.15).clamp(220.0, 360.0);
@@ -484,6 +484,9 @@ pub(crate) struct Grid {
     cubic: Cubic<8>,
     /// The crank angle turned from t0 to t1, rad.
     dtheta: f64,
+    /// The surroundings of the last look-ahead and the key they were made for (not saved:
+    /// made again after a restore).
+    surroundings: Option<(DerivativeKey, Surroundings)>,
 }
 
 /// Everything besides the state that the derivatives read from the inputs and parameters:
@@ -577,6 +580,7 @@ impl Snapshot for Grid {
         }
         // derived from the ends
         self.shape();
+        self.surroundings = None;
     }
 }
 
@@ -676,11 +680,12 @@ impl Engine {
         let whole = (dt / SUB_STEP).floor();
         let n = whole as u64;
         let rest = dt - whole * SUB_STEP;
+        let sr = Surroundings::of(&self.params, &self.inputs);
         for _ in 0..n {
-            self.coupled_sub_step(SUB_STEP, false, None);
+            self.coupled_sub_step(SUB_STEP, false, None, &sr);
         }
         if rest > 1e-12 {
-            self.coupled_sub_step(rest, false, None);
+            self.coupled_sub_step(rest, false, None, &sr);
         }
         self.time += dt;
         self.refresh_outputs();
@@ -702,22 +707,26 @@ impl Engine {
     /// derivatives at t0 are the integrator's first stage: unchanged inputs and parameters reuse the
     /// ones computed at the end of the last look-ahead).
     fn look_ahead(&mut self) {
-        let g = &self.grid;
         let key = DerivativeKey::of(self);
+        let sr = match self.grid.surroundings {
+            Some((k, sr)) if k == key => sr,
+            _ => Surroundings::of(&self.params, &self.inputs),
+        };
+        let g = &self.grid;
         let reuse = g.reusable && g.key1 == key;
         let start = if reuse {
             self.grid.d1
         } else {
-            self.refresh_outputs()
+            self.refresh_outputs_in(&sr)
         };
         let x0 = self.x;
-        let out0 = self.outputs;
-        let d0 = self.coupled_sub_step(SUB_STEP, true, Some(start));
-        let d1 = self.refresh_outputs();
+        self.grid.out0 = self.outputs;
+        let d0 = self.coupled_sub_step(SUB_STEP, true, Some(start), &sr);
+        let d1 = self.refresh_outputs_in(&sr);
         let g = &mut self.grid;
+        g.surroundings = Some((key, sr));
         g.x0 = x0;
         g.d0 = d0;
-        g.out0 = out0;
         g.x1 = self.x;
         g.d1 = d1;
         g.out1 = self.outputs;
@@ -790,8 +799,20 @@ impl Engine {
 
     /// `sub_step` with the first stage `k1` when it is known (the derivatives at the state).
     pub(crate) fn sub_step_from(&mut self, h: f64, mode: RackMode, k1: Option<State>) -> State {
+        let sr = Surroundings::of(&self.params, &self.inputs);
+        self.sub_step_in(&sr, h, mode, k1)
+    }
+
+    /// `sub_step_from` in the surroundings `sr` (those of the present inputs and parameters).
+    pub(crate) fn sub_step_in(
+        &mut self,
+        sr: &Surroundings,
+        h: f64,
+        mode: RackMode,
+        k1: Option<State>,
+    ) -> State {
         let x0 = self.x;
-        let (k1, x) = self.bs3(&x0, h, mode, k1);
+        let (k1, x) = self.bs3(sr, &x0, h, mode, k1);
         let demand = finite_or(self.inputs.fuel_index, 0.0);
         let (n0, n1) = (x0.omega.abs(), x.omega.abs());
         let trips = !self.overspeed_trip && governor::overspeed(false, n1, demand);
@@ -800,10 +821,10 @@ impl Engine {
             // crossing (speed linear over the sub-step), the fuel cut from there, so that the
             // overshoot does not depend on the sub-step length.
             let s = ((OVERSPEED_TRIP - n0) / (n1 - n0)).clamp(0.0, 1.0);
-            let (_, xa) = self.bs3(&x0, s * h, mode, Some(k1));
+            let (_, xa) = self.bs3(sr, &x0, s * h, mode, Some(k1));
             self.x = xa;
             self.overspeed_trip = true;
-            let (_, xb) = self.bs3(&xa, (1.0 - s) * h, mode, None);
+            let (_, xb) = self.bs3(sr, &xa, (1.0 - s) * h, mode, None);
             self.x = xb;
         } else {
             self.x = x;
@@ -850,11 +871,17 @@ impl Engine {
     /// state, is the caller's (the outputs there, the next step's first stage):
     /// k2 = f(x0 + h/2 k1), k3 = f(x0 + 3h/4 k2), x1 = x0 + h (2/9 k1 + 1/3 k2 + 4/9 k3).
     #[inline]
-    fn bs3(&self, x0: &State, h: f64, mode: RackMode, k1: Option<State>) -> (State, State) {
-        let sr = Surroundings::of(&self.params, &self.inputs);
-        let k1 = k1.unwrap_or_else(|| self.derivatives_in(&sr, x0, mode).0);
-        let (k2, _) = self.derivatives_in(&sr, &x0.axpy(0.5 * h, &k1), mode);
-        let (k3, _) = self.derivatives_in(&sr, &x0.axpy(0.75 * h, &k2), mode);
+    fn bs3(
+        &self,
+        sr: &Surroundings,
+        x0: &State,
+        h: f64,
+        mode: RackMode,
+        k1: Option<State>,
+    ) -> (State, State) {
+        let k1 = k1.unwrap_or_else(|| self.derivatives_in(sr, x0, mode).0);
+        let (k2, _) = self.derivatives_in(sr, &x0.axpy(0.5 * h, &k1), mode);
+        let (k3, _) = self.derivatives_in(sr, &x0.axpy(0.75 * h, &k2), mode);
         let mut x = *x0;
         x = x.axpy(h * (2.0 / 9.0), &k1);
         x = x.axpy(h * (1.0 / 3.0), &k2);
@@ -876,7 +903,12 @@ impl Engine {
 
     /// `derivatives` with the figures that depend on the parameters alone made beforehand.
     #[inline(always)]
-    fn derivatives_in(&self, sr: &Surroundings, x: &State, mode: RackMode) -> (State, Aux) {
+    pub(crate) fn derivatives_in(
+        &self,
+        sr: &Surroundings,
+        x: &State,
+        mode: RackMode,
+    ) -> (State, Aux) {
         let p = &self.params;
         let (p_a, t_a, t_cw) = (sr.inlet.p, sr.inlet.t, sr.t_cw);
         // the shaft speed signed (negative astern), its magnitude, and along the cams: negative
@@ -1073,7 +1105,12 @@ impl Engine {
 
     /// Recompute the outputs from the current state; returns the derivatives there.
     pub(crate) fn refresh_outputs(&mut self) -> State {
-        let (d, a) = self.derivatives(&self.x, RackMode::Normal);
+        self.refresh_outputs_in(&Surroundings::of(&self.params, &self.inputs))
+    }
+
+    /// `refresh_outputs` in the surroundings `sr` (those of the present inputs and parameters).
+    fn refresh_outputs_in(&mut self, sr: &Surroundings) -> State {
+        let (d, a) = self.derivatives_in(sr, &self.x, RackMode::Normal);
         self.write_outputs(&a);
         d
     }

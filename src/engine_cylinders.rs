@@ -66,7 +66,7 @@
 //! Nothing here allocates per step; the state (bank, frozen means, traces) is plain data.
 
 use crate::cylinder::{BankFlows, Boundary, CycleResult, CylinderBank, CylinderParams, Trace};
-use crate::engine::{Engine, RackMode};
+use crate::engine::{Engine, RackMode, Surroundings};
 use crate::mean_cylinder::CylinderPoint;
 use crate::params::*;
 use crate::snapshot::{visit_code, Slots, Snapshot};
@@ -585,6 +585,7 @@ impl Engine {
         h: f64,
         trace: bool,
         start: Option<crate::engine::State>,
+        sr: &Surroundings,
     ) -> crate::engine::State {
         let crank = self.crank_angle_cylinders();
         if crank {
@@ -592,11 +593,11 @@ impl Engine {
         }
         self.cyl.begin_trace(trace && crank);
         match (self.params.cylinder_model, self.params.cylinder_coupling) {
-            (CylinderModel::CrankAngle, CylinderCoupling::Open) => self.open_sub_step(h),
+            (CylinderModel::CrankAngle, CylinderCoupling::Open) => self.open_sub_step(h, sr),
             (CylinderModel::CrankAngle, CylinderCoupling::Closed) => self.closed_sub_step(h),
             _ => {
                 self.cyl.means.active = false;
-                let k1 = self.sub_step_from(h, RackMode::Normal, start);
+                let k1 = self.sub_step_in(sr, h, RackMode::Normal, start);
                 self.surrogate_refresh(h * self.state().omega.abs());
                 k1
             }
@@ -619,12 +620,12 @@ impl Engine {
         self.cyl.backwards = back;
     }
 
-    fn open_sub_step(&mut self, h: f64) -> crate::engine::State {
+    fn open_sub_step(&mut self, h: f64, sr: &Surroundings) -> crate::engine::State {
         self.cyl.means.active = false;
         let x0 = *self.state();
-        let (d, a) = self.derivatives(&x0, RackMode::Normal);
+        let (d, a) = self.derivatives_in(sr, &x0, RackMode::Normal);
         let mut b = self.boundary_now(&x0, a.rack, a.cyl.fuel_per_cycle);
-        let k1 = self.sub_step_from(h, RackMode::Normal, Some(d));
+        let k1 = self.sub_step_in(sr, h, RackMode::Normal, Some(d));
         // the crank angle the shaft turned (< 2 pi in one sub-step: omega h <= 1.5 rad), the
         // way it turned: the bank runs its own cycle forwards either way
         let x1 = self.state();
