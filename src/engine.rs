@@ -340,6 +340,13 @@ impl Snapshot for State {
     }
 }
 
+/// 0 < v < inf (false for NaN): two comparisons, where `is_nan`, `<= 0` and `is_infinite`
+/// together compile to some thirty integer instructions.
+#[inline]
+fn positive_finite(v: f64) -> bool {
+    v > 0.0 && v < f64::INFINITY
+}
+
 #[inline]
 fn finite_or(v: f64, fallback: f64) -> f64 {
     if v.is_finite() {
@@ -641,7 +648,7 @@ impl Engine {
         if self.params.input_sampling == crate::input_sampling::InputSampling::CommunicationPoint {
             return self.step_exact(dt);
         }
-        if dt.is_nan() || dt <= 0.0 || dt.is_infinite() {
+        if !positive_finite(dt) {
             return;
         }
         let t_end = self.time + dt;
@@ -654,7 +661,7 @@ impl Engine {
                 if !self.grid.ahead {
                     self.look_ahead();
                 }
-                let s = (t_end - self.grid.t0()) / SUB_STEP;
+                let s = (t_end - self.grid.t0()) * (1.0 / SUB_STEP);
                 self.interpolate(s);
                 break;
             }
@@ -673,7 +680,7 @@ impl Engine {
     /// restarts the grid from the interpolated state (the crank-angle cylinders stay where the
     /// look-ahead left them).
     pub fn step_exact(&mut self, dt: f64) {
-        if dt.is_nan() || dt <= 0.0 || dt.is_infinite() {
+        if !positive_finite(dt) {
             return;
         }
         self.rebase_grid();
