@@ -324,13 +324,20 @@ impl Instance {
         }
     }
 
+    /// Each value is checked on its way out: one that is not finite is not written, and the
+    /// instance moves to `Error` (no NaN leaves the FMU, at the cost of what is read).
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> R {
-        self.check(Func::Get, "fmi2GetReal")?;
+        const NAME: &str = "fmi2GetReal";
+        self.check(Func::Get, NAME)?;
         self.refresh_for_get();
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            let v = self.lookup("fmi2GetReal", *vr, Family::Real)?;
+            let v = self.lookup(NAME, *vr, Family::Real)?;
             if let Access::Real { get, .. } = v.access {
-                *o = get(&self.sim.engine, v.index);
+                let x = get(&self.sim.engine, v.index);
+                if !x.is_finite() {
+                    return Err(self.not_finite(NAME, &v.name));
+                }
+                *o = x;
             }
         }
         Ok(())
@@ -511,30 +518,37 @@ impl Instance {
                 ),
             ));
         }
+        // (no scan of the outputs here: `get_real` checks every value it serves, and a scan
+        // of all of them cost five times the mean value engine's own step at 2 ms)
         self.sim.engine.step(h);
         self.sim.clock.advance(h);
-        self.check_outputs(NAME)
+        Ok(())
     }
 
-    /// No NaN leaves the FMU: a non-finite output moves the instance to `Error`.
+    /// After the initialization, every real variable once: a non-finite one moves the
+    /// instance to `Error`.
     fn check_outputs(&mut self, name: &str) -> R {
         let bad = table().variables().iter().find(|v| match v.access {
             Access::Real { get, .. } => !get(&self.sim.engine, v.index).is_finite(),
             Access::Boolean { .. } | Access::Enumeration { .. } => false,
         });
-        if let Some(v) = bad {
-            self.sim.mode = Mode::Error;
-            return Err(self.fail(
-                Fmi2Status::Error,
-                &format!(
-                    "{name}: output {} is not finite at t = {}; instance in error state \
-                     (fmi2SetFMUstate or fmi2Reset to continue)",
-                    v.name,
-                    self.sim.clock.now()
-                ),
-            ));
+        match bad {
+            Some(v) => Err(self.not_finite(name, &v.name)),
+            None => Ok(()),
         }
-        Ok(())
+    }
+
+    /// Variable `var` is not finite: the instance moves to `Error`.
+    fn not_finite(&mut self, name: &str, var: &str) -> Fmi2Status {
+        self.sim.mode = Mode::Error;
+        self.fail(
+            Fmi2Status::Error,
+            &format!(
+                "{name}: {var} is not finite at t = {}; instance in error state \
+                 (fmi2SetFMUstate or fmi2Reset to continue)",
+                self.sim.clock.now()
+            ),
+        )
     }
 
     pub fn cancel_step(&self) -> R {
@@ -731,6 +745,28 @@ mod tests {
         i.reset().unwrap();
         assert_eq!(i.mode(), Mode::Instantiated);
         assert_eq!(i.last_successful_time(), 0.0);
+    }
+
+    /// A value that is not finite never leaves: `fmi2GetReal` refuses it, writes nothing for
+    /// it, and the instance moves to `Error`, from where `fmi2Reset` brings it back.
+    #[test]
+    fn a_value_that_is_not_finite_is_refused_on_its_way_out() {
+        let mut i = inst();
+        i.setup_experiment(0.0, None).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.exit_initialization_mode().unwrap();
+        i.do_step(0.0, 0.01).unwrap();
+        // behind the FMI layer's back: no setter lets a NaN in
+        i.sim.engine.params.ambient_pressure = f64::NAN;
+        let mut out = [-1.0, -1.0];
+        let vrs = [vr("shaftSpeed"), vr("ambientPressure")];
+        assert_eq!(i.get_real(&vrs, &mut out), Err(Fmi2Status::Error));
+        assert!(out[0] > 0.0 && out[1] == -1.0, "{out:?}");
+        assert_eq!(i.mode(), Mode::Error);
+        assert_eq!(i.do_step(0.01, 0.01), Err(Fmi2Status::Error));
+        i.reset().unwrap();
+        assert_eq!(i.mode(), Mode::Instantiated);
+        assert!(i.sim.engine.params.ambient_pressure.is_finite());
     }
 
     #[test]
