@@ -9,7 +9,9 @@
 //! grid (`step`) and on the reference scheme that steps to every communication point
 //! (`step_exact`, the engine's stepping before the grid); (2) the crank-angle step against
 //! the error of p_max from a 0.05 deg reference; (3) the cost per cylinder, and what it makes
-//! of 1..6 cylinders; (4) long communication steps.
+//! of 1..6 cylinders; (4) long communication steps; (5) the same engine through the FMU's C
+//! functions (`fmi2DoStep` and `fmi2GetReal`, linked from the library), reading the shaft speed
+//! or every real variable after each step, beside the engine alone.
 //!
 //! BENCH_SIM_SECONDS sets the simulated time of table 1 (default 600 s); BENCH_TABLES picks
 //! tables (e.g. "14").
@@ -213,7 +215,7 @@ fn main() {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(600.0);
-    let tables = std::env::var("BENCH_TABLES").unwrap_or_else(|_| "1234".to_string());
+    let tables = std::env::var("BENCH_TABLES").unwrap_or_else(|_| "12345".to_string());
     if tables.contains('1') {
         table_modes(sim);
     }
@@ -225,5 +227,112 @@ fn main() {
     }
     if tables.contains('4') {
         table_long_steps();
+    }
+    if tables.contains('5') {
+        table_fmu(sim / 5.0);
+    }
+}
+
+/// Wall seconds to simulate `sim_seconds` through the C functions at step `h` (best of 3),
+/// reading `reads` after each step, the setpoint stepped as in `time_engine`; `settings`:
+/// (value reference, value) of the Integer (enumeration) parameters.
+fn time_fmu(settings: &[(u32, i32)], h: f64, sim_seconds: f64, reads: &[u32]) -> f64 {
+    use marine_diesel::fmi::ffi::*;
+    use marine_diesel::fmi::types::Fmi2CallbackFunctions;
+    use marine_diesel::fmi::variables::table;
+    use std::ffi::CString;
+    let cb = Fmi2CallbackFunctions {
+        logger: None,
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: std::ptr::null_mut(),
+    };
+    let name = CString::new("bench").unwrap();
+    let guid = CString::new(marine_diesel::fmi::guid()).unwrap();
+    let res = CString::new(concat!(
+        "file://",
+        env!("CARGO_MANIFEST_DIR"),
+        "/build/resources"
+    ));
+    let res = res.unwrap();
+    let mut out = vec![0.0; reads.len()];
+    let mut best = f64::INFINITY;
+    for _ in 0..3 {
+        // SAFETY: the FMI calling sequence with valid pointers, one instance, freed at the end
+        unsafe {
+            let c = fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), res.as_ptr(), &cb, 0, 0);
+            assert!(!c.is_null());
+            fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
+            fmi2EnterInitializationMode(c);
+            for &(vr, v) in settings {
+                fmi2SetInteger(c, &vr, 1, &v);
+            }
+            fmi2ExitInitializationMode(c);
+            let n = (sim_seconds / h).round().max(1.0) as usize;
+            let set = table().by_name("speedSetpoint").unwrap().vr;
+            let start = Instant::now();
+            let mut t = 0.0;
+            for k in 0..n {
+                if k * 2 == n || k == 0 {
+                    let rpm = if k == 0 { 105.0 } else { 95.5 };
+                    fmi2SetReal(c, &set, 1, &(rpm * PI / 30.0));
+                }
+                fmi2DoStep(c, t, h, 1);
+                t += h;
+                fmi2GetReal(c, reads.as_ptr(), reads.len(), out.as_mut_ptr());
+                black_box(&out);
+            }
+            best = best.min(start.elapsed().as_secs_f64());
+            fmi2FreeInstance(c);
+        }
+    }
+    best
+}
+
+fn table_fmu(sim: f64) {
+    use marine_diesel::fmi::variables::table;
+    let vr = |n: &str| table().by_name(n).expect(n).vr;
+    let all: Vec<u32> = table()
+        .variables()
+        .iter()
+        .filter(|v| v.is_real())
+        .map(|v| v.vr)
+        .collect();
+    println!("\n(5) through the FMU's C functions, real-time factor, {sim} s simulated, best of 3");
+    println!(
+        "{:<44} {:>10} {:>10}",
+        "mode, what is read after each fmi2DoStep", "h = 2 ms", "h = 10 ms"
+    );
+    for c in cases() {
+        let settings = [
+            (vr("cylinderModel"), c.params.cylinder_model.code() as i32),
+            (
+                vr("cylinderCoupling"),
+                c.params.cylinder_coupling.code() as i32,
+            ),
+        ];
+        let e = engine(&c.params);
+        let alone: Vec<String> = [0.002, 0.01]
+            .iter()
+            .map(|&h| format!("{:>10.0}", sim / time_engine(&e, h, sim, 3, false)))
+            .collect();
+        println!(
+            "{:<44} {}",
+            format!("{}, engine alone", c.name),
+            alone.join(" ")
+        );
+        let reads: [(&str, Vec<u32>); 2] = [
+            ("shaftSpeed", vec![vr("shaftSpeed")]),
+            ("every real", all.clone()),
+        ];
+        for (what, r) in &reads {
+            let rtf: Vec<String> = [0.002, 0.01]
+                .iter()
+                .map(|&h| format!("{:>10.0}", sim / time_fmu(&settings, h, sim, r)))
+                .collect();
+            let label = format!("{}, fmi, {what} ({})", c.name, r.len());
+            println!("{label:<44} {}", rtf.join(" "));
+        }
     }
 }

@@ -20,7 +20,6 @@ use crate::engine_cylinders::{CylinderCoupling, CylinderModel, CylinderQuantity}
 use crate::input_sampling::InputSampling;
 use crate::params::limits;
 use crate::{Engine, EngineParams};
-use std::collections::HashMap;
 use std::sync::OnceLock;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -171,7 +170,9 @@ impl Variable {
 /// The table plus its value-reference index.
 pub struct Table {
     vars: Vec<Variable>,
-    by_vr: HashMap<u32, usize>,
+    /// Position in `vars` of each value reference (a dense index: the references are small
+    /// numbers, and fmi2GetReal looks one up per value; a hash map took ~100 instructions).
+    by_vr: Vec<Option<u32>>,
 }
 
 impl Table {
@@ -180,7 +181,16 @@ impl Table {
     }
 
     pub fn by_vr(&self, vr: u32) -> Option<&Variable> {
-        self.by_vr.get(&vr).map(|&i| &self.vars[i])
+        self.index(vr).map(|i| &self.vars[i])
+    }
+
+    fn index(&self, vr: u32) -> Option<usize> {
+        let i = self
+            .by_vr
+            .get(usize::try_from(vr).ok()?)
+            .copied()
+            .flatten()?;
+        Some(i as usize)
     }
 
     pub fn by_name(&self, name: &str) -> Option<&Variable> {
@@ -189,7 +199,7 @@ impl Table {
 
     /// 1-based position in `<ModelVariables>`, as `<ModelStructure>` refers to it.
     pub fn position(&self, vr: u32) -> Option<usize> {
-        self.by_vr.get(&vr).map(|&i| i + 1)
+        self.index(vr).map(|i| i + 1)
     }
 
     fn push(&mut self, v: Variable) {
@@ -474,7 +484,7 @@ fn build() -> Table {
     let kw = Some("kW");
     let mut t = Table {
         vars: Vec::new(),
-        by_vr: HashMap::new(),
+        by_vr: Vec::new(),
     };
 
     // Inputs.
@@ -962,7 +972,12 @@ fn finish(mut t: Table) -> Table {
                 Access::Enumeration { get, .. } => f64::from(get(&engine)),
             });
         }
-        t.by_vr.insert(v.vr, i);
+        let slot = v.vr as usize;
+        if t.by_vr.len() <= slot {
+            t.by_vr.resize(slot + 1, None);
+        }
+        // a duplicate keeps the first (the test below counts them)
+        t.by_vr[slot].get_or_insert(i as u32);
     }
     t
 }
@@ -974,7 +989,8 @@ mod tests {
     #[test]
     fn value_references_and_names_are_unique() {
         let t = table();
-        assert_eq!(t.by_vr.len(), t.vars.len(), "duplicate value reference");
+        let indexed = t.by_vr.iter().filter(|i| i.is_some()).count();
+        assert_eq!(indexed, t.vars.len(), "duplicate value reference");
         let mut names: Vec<&str> = t.vars.iter().map(|v| v.name.as_str()).collect();
         names.sort_unstable();
         names.dedup();
