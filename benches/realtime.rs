@@ -63,27 +63,23 @@ fn weights() -> Vec<u8> {
     .expect("build/resources/pressure.mdnn")
 }
 
-/// Wall seconds to simulate `sim_seconds` at communication step `h` (best of `repeats`),
-/// on the grid or (`exact`) with the reference scheme.
-fn time_engine(e0: &Engine, h: f64, sim_seconds: f64, repeats: usize, exact: bool) -> f64 {
-    let mut best = f64::INFINITY;
-    for _ in 0..repeats {
-        let mut e = e0.clone();
-        let n = (sim_seconds / h).round().max(1.0) as usize;
-        let start = Instant::now();
-        for k in 0..n {
-            let rpm = if k * 2 < n { 105.0 } else { 95.5 };
-            e.inputs.speed_setpoint = rpm * PI / 30.0;
-            if exact {
-                e.step_exact(h);
-            } else {
-                e.step(h);
-            }
-            black_box(e.outputs().shaft_speed);
+/// Wall seconds to simulate `sim_seconds` at communication step `h` (one run, from a copy of
+/// `e0`), on the grid or (`exact`) with the reference scheme.
+fn time_engine(e0: &Engine, h: f64, sim_seconds: f64, exact: bool) -> f64 {
+    let mut e = e0.clone();
+    let n = (sim_seconds / h).round().max(1.0) as usize;
+    let start = Instant::now();
+    for k in 0..n {
+        let rpm = if k * 2 < n { 105.0 } else { 95.5 };
+        e.inputs.speed_setpoint = rpm * PI / 30.0;
+        if exact {
+            e.step_exact(h);
+        } else {
+            e.step(h);
         }
-        best = best.min(start.elapsed().as_secs_f64());
+        black_box(e.outputs().shaft_speed);
     }
-    best
+    start.elapsed().as_secs_f64()
 }
 
 fn engine(params: &EngineParams) -> Engine {
@@ -92,8 +88,50 @@ fn engine(params: &EngineParams) -> Engine {
     e
 }
 
+/// Rounds of `interleaved` (BENCH_ROUNDS, default 5).
+fn rounds() -> usize {
+    std::env::var("BENCH_ROUNDS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(5)
+}
+
+/// A timed run: wall seconds.
+type Cell<'a> = Box<dyn FnMut() -> f64 + 'a>;
+
+/// The best (shortest) wall seconds of each cell over `rounds()` rounds, every cell once per
+/// round in turn: on shared cores a busy spell then falls on all cells alike, and each cell's
+/// best comes from the quiet moments, where one cell's repeats in a row would share a spell.
+fn interleaved(cells: &mut [Cell]) -> Vec<f64> {
+    let mut best = vec![f64::INFINITY; cells.len()];
+    for _ in 0..rounds() {
+        for (b, cell) in best.iter_mut().zip(cells.iter_mut()) {
+            *b = b.min(cell());
+        }
+    }
+    best
+}
+
+/// Prints one row of real-time factors per label, the cells (`sims`: their simulated seconds)
+/// timed by `interleaved` and taken in order, as many per row as there are cells per label.
+fn print_rows(labels: &[String], sims: &[f64], cells: &mut [Cell]) {
+    let best = interleaved(cells);
+    let per_row = cells.len() / labels.len();
+    for (r, label) in labels.iter().enumerate() {
+        let rtf: Vec<String> = (r * per_row..(r + 1) * per_row)
+            .map(|i| format!("{:>10.0}", sims[i] / best[i]))
+            .collect();
+        println!("{label:<44} {}", rtf.join(" "));
+    }
+}
+
 fn table_modes(sim: f64) {
-    println!("\n(1) real-time factor, engine alone, {sim} s simulated per run, best of 3");
+    println!(
+        "\n(1) real-time factor, engine alone, {sim} s simulated per run (step_exact: {} s), \
+         best of {} interleaved",
+        sim / 5.0,
+        rounds()
+    );
     println!(
         "{:<44} {:>10} {:>10} {:>10}",
         "mode", "h = 2 ms", "h = 10 ms", "h = 100 ms"
@@ -103,30 +141,33 @@ fn table_modes(sim: f64) {
     } else {
         &[false, true]
     };
+    let mut rows = Vec::new();
     for &exact in schemes {
         for c in cases() {
-            let e = engine(&c.params);
-            // the reference scheme at 2 ms is slow: a shorter run
-            let rtf: Vec<String> = [0.002, 0.01, 0.1]
-                .iter()
-                .map(|&h| {
-                    let s = if exact { sim / 5.0 } else { sim };
-                    format!("{:>10.0}", s / time_engine(&e, h, s, 3, exact))
-                })
-                .collect();
             let scheme = if exact {
                 "step_exact (reference)"
             } else {
                 "grid"
             };
-            println!("{:<44} {}", format!("{}, {scheme}", c.name), rtf.join(" "));
+            rows.push((format!("{}, {scheme}", c.name), engine(&c.params), exact));
         }
     }
+    let (mut cells, mut sims): (Vec<Cell>, Vec<f64>) = (Vec::new(), Vec::new());
+    for (_, e, exact) in &rows {
+        for h in [0.002, 0.01, 0.1] {
+            // the reference scheme at 2 ms is slow: a shorter run
+            let s = if *exact { sim / 5.0 } else { sim };
+            cells.push(Box::new(move || time_engine(e, h, s, *exact)));
+            sims.push(s);
+        }
+    }
+    let labels: Vec<String> = rows.iter().map(|r| r.0.clone()).collect();
+    print_rows(&labels, &sims, &mut cells);
 }
 
-/// Open coupling at MCR with crank-angle step `step`: ((p_max, IMEP) averaged over the
-/// cylinders' last cycles after 2 s, real-time factor at 10 ms communication steps).
-fn crank_step_case(step_deg: f64, rtf_seconds: f64) -> ((f64, f64), f64) {
+/// Open coupling at MCR with crank-angle step `step`: the engine settled there, and (p_max,
+/// IMEP) averaged over the cylinders' last cycles after 2 s.
+fn crank_step_case(step_deg: f64) -> (Engine, (f64, f64)) {
     let p = CylinderParams {
         max_step: step_deg.to_radians(),
         ..CylinderParams::default()
@@ -138,17 +179,16 @@ fn crank_step_case(step_deg: f64, rtf_seconds: f64) -> ((f64, f64), f64) {
         e.cylinder_mean(CylinderQuantity::PeakPressure),
         e.cylinder_mean(CylinderQuantity::Imep),
     );
-    let rtf = if rtf_seconds > 0.0 {
-        rtf_seconds / time_engine(&e0, 0.01, rtf_seconds, 1, false)
-    } else {
-        f64::NAN
-    };
-    (p_max, rtf)
+    (e0, p_max)
 }
 
 fn table_crank_step() {
-    println!("\n(2) crank-angle step against p_max, open coupling at MCR (105 rpm), 10 ms steps");
-    let (reference, _) = crank_step_case(0.05, 0.0);
+    println!(
+        "\n(2) crank-angle step against p_max, open coupling at MCR (105 rpm), 10 ms steps, \
+         best of {} interleaved",
+        rounds()
+    );
+    let (_, reference) = crank_step_case(0.05);
     println!(
         "reference 0.05 deg: p_max {:.4} bar, IMEP {:.4} bar",
         reference.0 / 1e5,
@@ -158,8 +198,15 @@ fn table_crank_step() {
         "{:<10} {:>12} {:>14} {:>12} {:>14} {:>12}",
         "max step", "p_max, bar", "p_max err, %", "IMEP, bar", "IMEP err, %", "real-time x"
     );
-    for step in [2.0, 1.0, 0.5, 0.25] {
-        let (p, rtf) = crank_step_case(step, 60.0);
+    let steps = [2.0, 1.0, 0.5, 0.25];
+    let sim = 30.0;
+    let runs: Vec<(Engine, (f64, f64))> = steps.iter().map(|&s| crank_step_case(s)).collect();
+    let mut cells: Vec<Cell> = runs
+        .iter()
+        .map(|(e, _)| Box::new(move || time_engine(e, 0.01, sim, false)) as Cell)
+        .collect();
+    let walls = interleaved(&mut cells);
+    for ((step, (_, p)), wall) in steps.iter().zip(&runs).zip(walls) {
         println!(
             "{:<10} {:>12.4} {:>14.3} {:>12.4} {:>14.3} {:>12.0}",
             format!("{step} deg"),
@@ -167,20 +214,29 @@ fn table_crank_step() {
             (p.0 / reference.0 - 1.0) * 100.0,
             p.1 / 1e5,
             (p.1 / reference.1 - 1.0) * 100.0,
-            rtf
+            sim / wall
         );
     }
 }
 
 fn table_cylinders() {
-    println!("\n(3) cost per cylinder (the bank always runs six): open coupling at 10 ms steps");
-    let sim = 120.0;
+    println!(
+        "\n(3) cost per cylinder (the bank always runs six): open coupling at 10 ms steps, \
+         best of {} interleaved",
+        rounds()
+    );
+    let sim = 60.0;
     let mv = EngineParams {
         cylinder_model: CylinderModel::MeanValue,
         ..EngineParams::default()
     };
-    let t_mv = time_engine(&engine(&mv), 0.01, sim, 3, false) / sim;
-    let t_ca = time_engine(&engine(&EngineParams::default()), 0.01, sim, 3, false) / sim;
+    let (e_mv, e_ca) = (engine(&mv), engine(&EngineParams::default()));
+    let mut cells: Vec<Cell> = vec![
+        Box::new(|| time_engine(&e_mv, 0.01, sim, false)),
+        Box::new(|| time_engine(&e_ca, 0.01, sim, false)),
+    ];
+    let walls = interleaved(&mut cells);
+    let (t_mv, t_ca) = (walls[0] / sim, walls[1] / sim);
     let per_cyl = (t_ca - t_mv) / N_CYL as f64;
     let deg_per_s = 105.0 * 6.0;
     println!(
@@ -198,16 +254,24 @@ fn table_cylinders() {
 }
 
 fn table_long_steps() {
-    println!("\n(4) long communication steps, real-time factor, 600 s simulated");
-    println!("{:<28} {:>10} {:>10}", "mode", "h = 1 s", "h = 10 s");
-    for c in cases() {
-        let e = engine(&c.params);
-        let rtf: Vec<String> = [1.0, 10.0]
-            .iter()
-            .map(|&h| format!("{:>10.0}", 600.0 / time_engine(&e, h, 600.0, 1, false)))
-            .collect();
-        println!("{:<28} {}", c.name, rtf.join(" "));
+    println!(
+        "\n(4) long communication steps, real-time factor, 600 s simulated, best of {} \
+         interleaved",
+        rounds()
+    );
+    println!("{:<44} {:>10} {:>10}", "mode", "h = 1 s", "h = 10 s");
+    let rows: Vec<(String, Engine)> = cases()
+        .iter()
+        .map(|c| (c.name.to_string(), engine(&c.params)))
+        .collect();
+    let mut cells: Vec<Cell> = Vec::new();
+    for (_, e) in &rows {
+        for h in [1.0, 10.0] {
+            cells.push(Box::new(move || time_engine(e, h, 600.0, false)));
+        }
     }
+    let labels: Vec<String> = rows.iter().map(|r| r.0.clone()).collect();
+    print_rows(&labels, &vec![600.0; cells.len()], &mut cells);
 }
 
 fn main() {
@@ -233,7 +297,7 @@ fn main() {
     }
 }
 
-/// Wall seconds to simulate `sim_seconds` through the C functions at step `h` (best of 3),
+/// Wall seconds to simulate `sim_seconds` through the C functions at step `h` (one run),
 /// reading `reads` after each step, the setpoint stepped as in `time_engine`; `settings`:
 /// (value reference, value) of the Integer (enumeration) parameters.
 fn time_fmu(settings: &[(u32, i32)], h: f64, sim_seconds: f64, reads: &[u32]) -> f64 {
@@ -257,37 +321,34 @@ fn time_fmu(settings: &[(u32, i32)], h: f64, sim_seconds: f64, reads: &[u32]) ->
     ));
     let res = res.unwrap();
     let mut out = vec![0.0; reads.len()];
-    let mut best = f64::INFINITY;
-    for _ in 0..3 {
-        // SAFETY: the FMI calling sequence with valid pointers, one instance, freed at the end
-        unsafe {
-            let c = fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), res.as_ptr(), &cb, 0, 0);
-            assert!(!c.is_null());
-            fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
-            fmi2EnterInitializationMode(c);
-            for &(vr, v) in settings {
-                fmi2SetInteger(c, &vr, 1, &v);
-            }
-            fmi2ExitInitializationMode(c);
-            let n = (sim_seconds / h).round().max(1.0) as usize;
-            let set = table().by_name("speedSetpoint").unwrap().vr;
-            let start = Instant::now();
-            let mut t = 0.0;
-            for k in 0..n {
-                if k * 2 == n || k == 0 {
-                    let rpm = if k == 0 { 105.0 } else { 95.5 };
-                    fmi2SetReal(c, &set, 1, &(rpm * PI / 30.0));
-                }
-                fmi2DoStep(c, t, h, 1);
-                t += h;
-                fmi2GetReal(c, reads.as_ptr(), reads.len(), out.as_mut_ptr());
-                black_box(&out);
-            }
-            best = best.min(start.elapsed().as_secs_f64());
-            fmi2FreeInstance(c);
+    // SAFETY: the FMI calling sequence with valid pointers, one instance, freed at the end
+    unsafe {
+        let c = fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), res.as_ptr(), &cb, 0, 0);
+        assert!(!c.is_null());
+        fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
+        fmi2EnterInitializationMode(c);
+        for &(vr, v) in settings {
+            fmi2SetInteger(c, &vr, 1, &v);
         }
+        fmi2ExitInitializationMode(c);
+        let n = (sim_seconds / h).round().max(1.0) as usize;
+        let set = table().by_name("speedSetpoint").unwrap().vr;
+        let start = Instant::now();
+        let mut t = 0.0;
+        for k in 0..n {
+            if k * 2 == n || k == 0 {
+                let rpm = if k == 0 { 105.0 } else { 95.5 };
+                fmi2SetReal(c, &set, 1, &(rpm * PI / 30.0));
+            }
+            fmi2DoStep(c, t, h, 1);
+            t += h;
+            fmi2GetReal(c, reads.as_ptr(), reads.len(), out.as_mut_ptr());
+            black_box(&out);
+        }
+        let wall = start.elapsed().as_secs_f64();
+        fmi2FreeInstance(c);
+        wall
     }
-    best
 }
 
 fn table_fmu(sim: f64) {
@@ -299,11 +360,18 @@ fn table_fmu(sim: f64) {
         .filter(|v| v.is_real())
         .map(|v| v.vr)
         .collect();
-    println!("\n(5) through the FMU's C functions, real-time factor, {sim} s simulated, best of 3");
+    println!(
+        "\n(5) through the FMU's C functions, real-time factor, {sim} s simulated, best of {} \
+         interleaved",
+        rounds()
+    );
     println!(
         "{:<44} {:>10} {:>10}",
         "mode, what is read after each fmi2DoStep", "h = 2 ms", "h = 10 ms"
     );
+    let reads: [(&str, Vec<u32>); 2] =
+        [("shaftSpeed", vec![vr("shaftSpeed")]), ("every real", all)];
+    let mut rows = Vec::new();
     for c in cases() {
         let settings = [
             (vr("cylinderModel"), c.params.cylinder_model.code() as i32),
@@ -312,27 +380,27 @@ fn table_fmu(sim: f64) {
                 c.params.cylinder_coupling.code() as i32,
             ),
         ];
-        let e = engine(&c.params);
-        let alone: Vec<String> = [0.002, 0.01]
-            .iter()
-            .map(|&h| format!("{:>10.0}", sim / time_engine(&e, h, sim, 3, false)))
-            .collect();
-        println!(
-            "{:<44} {}",
+        rows.push((
             format!("{}, engine alone", c.name),
-            alone.join(" ")
-        );
-        let reads: [(&str, Vec<u32>); 2] = [
-            ("shaftSpeed", vec![vr("shaftSpeed")]),
-            ("every real", all.clone()),
-        ];
-        for (what, r) in &reads {
-            let rtf: Vec<String> = [0.002, 0.01]
-                .iter()
-                .map(|&h| format!("{:>10.0}", sim / time_fmu(&settings, h, sim, r)))
-                .collect();
+            Some(engine(&c.params)),
+            settings,
+            0,
+        ));
+        for (k, (what, r)) in reads.iter().enumerate() {
             let label = format!("{}, fmi, {what} ({})", c.name, r.len());
-            println!("{label:<44} {}", rtf.join(" "));
+            rows.push((label, None, settings, k));
         }
     }
+    let reads = &reads;
+    let mut cells: Vec<Cell> = Vec::new();
+    for (_, e, settings, k) in &rows {
+        for h in [0.002, 0.01] {
+            cells.push(match e {
+                Some(e) => Box::new(move || time_engine(e, h, sim, false)),
+                None => Box::new(move || time_fmu(settings, h, sim, &reads[*k].1)),
+            });
+        }
+    }
+    let labels: Vec<String> = rows.iter().map(|r| r.0.clone()).collect();
+    print_rows(&labels, &vec![sim; cells.len()], &mut cells);
 }

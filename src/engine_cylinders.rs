@@ -652,6 +652,9 @@ impl Engine {
     /// sub-step is taken twice, the second time at the receivers' mean over the first (Heun's
     /// predictor-corrector), which holds them steady (test
     /// `closed_coupling_holds_dead_slow_without_hunting`).
+    // (not inlined: its copy of the engine would give every caller's frame, the mean value
+    // engine's sub-step included, a stack of ~90 kB to probe page by page)
+    #[inline(never)]
     fn closed_sub_step(&mut self, h: f64) -> crate::engine::State {
         if self.state().omega.abs() < CORRECTED_BELOW {
             let start = self.clone();
