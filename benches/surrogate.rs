@@ -42,17 +42,20 @@ fn network() -> Result<(SurrogatePressure, String), String> {
     ))
 }
 
-/// Seconds per call of `f`, the best of `batches` batches of `reps` calls.
-fn best_time(batches: usize, reps: usize, mut f: impl FnMut() -> f64) -> f64 {
-    let mut best = f64::INFINITY;
+/// Seconds per call of each of `fs`, the best of `batches` batches of `reps[i]` calls, the
+/// functions' batches taken in turn (a busy spell on shared cores falls on all of them alike).
+fn best_times(batches: usize, reps: &[usize], fs: &mut [&mut dyn FnMut() -> f64]) -> Vec<f64> {
+    let mut best = vec![f64::INFINITY; fs.len()];
     for _ in 0..batches {
-        let t = Instant::now();
-        let mut acc = 0.0;
-        for _ in 0..reps {
-            acc += f();
+        for ((f, &n), b) in fs.iter_mut().zip(reps).zip(best.iter_mut()) {
+            let t = Instant::now();
+            let mut acc = 0.0;
+            for _ in 0..n {
+                acc += f();
+            }
+            black_box(acc);
+            *b = b.min(t.elapsed().as_secs_f64() / n as f64);
         }
-        black_box(acc);
-        best = best.min(t.elapsed().as_secs_f64() / reps as f64);
     }
     best
 }
@@ -108,12 +111,19 @@ fn main() -> Result<(), String> {
     for _ in 0..10 {
         crank_angle_cycle(&mut bank, &b, step, n);
     }
-    let t_net = best_time(5, 20, || surrogate_cycle(&sp, &b));
-    let t_batch = best_time(5, 20, || surrogate_cycle_batched(&sp, &b));
-    let t_cyl = best_time(5, 20, || crank_angle_cycle(&mut bank, &b, step, n));
-    let t_fig = best_time(5, 200, || {
-        sp.cycle(b.fuel_per_cycle, b.p_scav, b.speed).p_max
-    });
+    let times = best_times(
+        10,
+        &[20, 20, 20, 200],
+        &mut [
+            &mut || surrogate_cycle(&sp, &b),
+            &mut || surrogate_cycle_batched(&sp, &b),
+            &mut || crank_angle_cycle(&mut bank, &b, step, n),
+            &mut || sp.cycle(b.fuel_per_cycle, b.p_scav, b.speed).p_max,
+        ],
+    );
+    let [t_net, t_batch, t_cyl, t_fig] = times[..] else {
+        unreachable!("four timings")
+    };
     println!(
         "network: {which} ({} hidden nodes); MCR boundary from the engine's steady state",
         sp.network().n_hidden
