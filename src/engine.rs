@@ -62,6 +62,7 @@
 //! scheme `step_exact`, at its cost.
 
 use crate::hermite::Cubic;
+use crate::input_sampling::InputSampling;
 use crate::params::*;
 use crate::snapshot::{Slots, Snapshot};
 use crate::{blower, compressor, friction, gas, governor, intercooler, mean_cylinder};
@@ -467,22 +468,22 @@ pub struct Engine {
 }
 
 /// The integration grid: grid points at `origin + k SUB_STEP`. Between a grid point t0 and the
-/// next, t1, the look-ahead holds the states, their derivatives and the outputs at both ends;
-/// `Engine::x` and `Engine::outputs` then hold the values interpolated to the engine's time.
-/// Without a look-ahead the engine is at t0 and `Engine::x` is the integration state there.
+/// next, t1, the look-ahead holds the states and their derivatives at both ends and the
+/// outputs at t0; `Engine::x` and `Engine::outputs` are those at t1, and `Engine::state` and
+/// `Engine::outputs()` interpolate to the engine's time when read. Without a look-ahead the
+/// engine is at t0 and `Engine::x` is the integration state there.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Grid {
     origin: f64,
     k: u64,
-    /// The sub-step from t0 to t1 has been taken (`x1`, `d1`, `out1` and the cylinders are at
-    /// t1).
+    /// The sub-step from t0 to t1 has been taken (`x1`, `d1`, the engine's own state and
+    /// outputs and the cylinders are at t1).
     pub(crate) ahead: bool,
     x0: State,
     d0: State,
     out0: Outputs,
     x1: State,
     d1: State,
-    out1: Outputs,
     /// `d1` may serve as the next look-ahead's first stage if the inputs and parameters it
     /// read are still those it was computed with.
     reusable: bool,
@@ -572,7 +573,6 @@ impl Snapshot for Grid {
         self.out0.visit(s);
         self.x1.visit(s);
         self.d1.visit(s);
-        self.out1.visit(s);
         self.reusable.visit(s);
         let k = &mut self.key1;
         k.0.visit(s);
@@ -644,8 +644,23 @@ impl Engine {
     /// sub-steps of `SUB_STEP` (inputs sampled at each grid point); a time between grid points
     /// reports values interpolated inside the grid interval (see the module doc). With
     /// `params.input_sampling = CommunicationPoint` it is `step_exact`.
+    #[inline]
     pub fn step(&mut self, dt: f64) {
-        if self.params.input_sampling == crate::input_sampling::InputSampling::CommunicationPoint {
+        // the common case at short communication steps: still inside the look-ahead, where
+        // the engine only moves its time (the values are read from the look-ahead)
+        let t_end = self.time + dt;
+        let inside = self.grid.ahead && positive_finite(dt) && t_end < self.grid.t1() - GRID_TOL;
+        if inside && self.params.input_sampling == InputSampling::Grid {
+            self.time = t_end;
+            return;
+        }
+        self.step_through(dt);
+    }
+
+    /// `step` through grid points (or by the reference scheme).
+    #[inline(never)]
+    fn step_through(&mut self, dt: f64) {
+        if self.params.input_sampling == InputSampling::CommunicationPoint {
             return self.step_exact(dt);
         }
         if !positive_finite(dt) {
@@ -661,8 +676,8 @@ impl Engine {
                 if !self.grid.ahead {
                     self.look_ahead();
                 }
-                let s = (t_end - self.grid.t0()) * (1.0 / SUB_STEP);
-                self.interpolate(s);
+                // nothing more: `state`, `outputs` and the cylinders are read from the
+                // look-ahead at the engine's time, each value when it is asked for
                 break;
             }
             if !self.grid.ahead {
@@ -683,6 +698,7 @@ impl Engine {
         if !positive_finite(dt) {
             return;
         }
+        self.settle_between();
         self.rebase_grid();
         let whole = (dt / SUB_STEP).floor();
         let n = whole as u64;
@@ -736,7 +752,6 @@ impl Engine {
         g.d0 = d0;
         g.x1 = self.x;
         g.d1 = d1;
-        g.out1 = self.outputs;
         g.ahead = true;
         g.reusable = true;
         g.key1 = key;
@@ -748,15 +763,23 @@ impl Engine {
         let g = &mut self.grid;
         g.ahead = false;
         g.k += 1;
+        // (the engine's own outputs are those at t1 since the look-ahead)
         self.x = g.x1;
-        self.outputs = g.out1;
         self.cyl.end_trace();
     }
 
-    /// The state and outputs at the fraction `s` (0..1) of the grid interval: the states by
-    /// cubic Hermite interpolation between the ends (their values and derivatives), the
-    /// algebraic outputs linearly; switches keep their value from the interval's start.
-    fn interpolate(&mut self, s: f64) {
+    /// The fraction of the grid interval the engine's time has reached (inside a look-ahead).
+    #[inline(always)]
+    fn fraction(&self) -> f64 {
+        (self.time - self.grid.t0()) * (1.0 / SUB_STEP)
+    }
+
+    /// The state at the fraction `s` (0..1) of the grid interval, by cubic Hermite
+    /// interpolation between the ends (their values and derivatives), and the crank angle
+    /// turned since t0 (signed). A pure function of the look-ahead: inlined into each reader,
+    /// the compiler keeps only what that reader uses.
+    #[inline(always)]
+    fn state_between(&self, s: f64) -> (State, f64) {
         let g = &self.grid;
         let (a, b, dtheta) = (&g.x0, &g.x1, g.dtheta);
         let mut x = State::from_array(g.cubic.at(s));
@@ -780,23 +803,56 @@ impl Engine {
             x.omega = x.omega.min(0.0);
         }
         x.guard_between();
-        interpolate_outputs(&mut self.outputs, &g.out0, &g.out1, s, &x);
-        self.cyl.view(angle.abs());
-        self.x = x;
+        (x, angle)
+    }
+
+    /// The crank angle turned since the grid point inside a look-ahead (0 at a grid point):
+    /// where the cylinders are read in their recorded steps.
+    #[inline(always)]
+    pub(crate) fn angle_into_interval(&self) -> f64 {
+        if self.grid.ahead {
+            self.state_between(self.fraction()).1.abs()
+        } else {
+            0.0
+        }
     }
 
     pub fn time(&self) -> f64 {
         self.time
     }
 
-    pub fn outputs(&self) -> &Outputs {
-        &self.outputs
+    /// The outputs at the engine's time: between grid points the states interpolated by
+    /// cubic Hermite, the algebraic outputs linearly, switches as at the interval's start.
+    /// Made when asked for (by value): a caller that reads one output pays for that one.
+    #[inline(always)]
+    pub fn outputs(&self) -> Outputs {
+        if self.grid.ahead {
+            let s = self.fraction();
+            let g = &self.grid;
+            interpolate_outputs(&g.out0, &self.outputs, s, &self.state_between(s).0)
+        } else {
+            self.outputs
+        }
     }
 
-    /// The continuous states at the engine's time (read only): between grid points the
-    /// interpolated ones, as the outputs.
-    pub fn state(&self) -> &State {
-        &self.x
+    /// The continuous states at the engine's time: between grid points the interpolated ones,
+    /// as the outputs.
+    #[inline(always)]
+    pub fn state(&self) -> State {
+        if self.grid.ahead {
+            self.state_between(self.fraction()).0
+        } else {
+            self.x
+        }
+    }
+
+    /// Make the present (interpolated) state and outputs the engine's own, before the grid
+    /// is restarted from them.
+    fn settle_between(&mut self) {
+        if self.grid.ahead {
+            self.x = self.state();
+            self.outputs = self.outputs();
+        }
     }
 
     /// One sub-step of length `h` (`bs3`), then the discrete switches.
@@ -1202,11 +1258,12 @@ impl Engine {
     }
 }
 
-/// The outputs at the fraction `s` of the interval from `a` to `b`, in place: the states from
-/// the interpolated state `x`, powers and ratios from the torques and flows, which, with every
+/// The outputs at the fraction `s` of the interval from `a` to `b`: the states from the
+/// interpolated state `x`, powers and ratios from the torques and flows, which, with every
 /// other real output, go linearly from `a` to `b`; the switches as in `a`.
-#[inline]
-fn interpolate_outputs(o: &mut Outputs, a: &Outputs, b: &Outputs, s: f64, x: &State) {
+#[inline(always)]
+fn interpolate_outputs(a: &Outputs, b: &Outputs, s: f64, x: &State) -> Outputs {
+    let mut o = *a;
     let l = |p: f64, q: f64| p + s * (q - p);
     macro_rules! lerp {
         ($($f:ident),*) => {
@@ -1249,10 +1306,7 @@ fn interpolate_outputs(o: &mut Outputs, a: &Outputs, b: &Outputs, s: f64, x: &St
     o.exhaust_receiver_pressure = x.p_em;
     o.exhaust_receiver_temperature = x.t_em;
     o.derive_powers(x.omega);
-    o.blower_on = a.blower_on;
-    o.surge = a.surge;
-    o.overspeed_trip = a.overspeed_trip;
-    o.astern = a.astern;
+    o
 }
 
 impl Snapshot for Engine {

@@ -36,7 +36,7 @@ impl Engine {
     pub fn validate(&self) -> Result<(), String> {
         self.params.validate()?;
         self.surrogate_ready()?;
-        check_state(self.state())?;
+        check_state(&self.state())?;
         // the look-ahead of the integration grid: both ends, and the cylinders' traces
         if let Some(ends) = self.grid_check()? {
             for x in ends {
@@ -69,7 +69,6 @@ impl crate::engine_cylinders::EngineCylinders {
         if !t.active {
             return Ok(());
         }
-        within("trace view angle", t.view, (0.0, 2.0 * PI))?;
         for c in &t.cyl {
             within("trace end angle", c.end(), (0.0, 2.0 * PI))?;
             for (&p, &temp) in c.p.iter().zip(&c.t).take(c.n as usize) {

@@ -297,8 +297,6 @@ const SHAFT_TRACE_LEN: usize = 16;
 pub(crate) struct Traces {
     /// A look-ahead with crank-angle cylinders holds the bank at the interval's end.
     pub active: bool,
-    /// Crank angle advanced from the interval's start to the engine's time, rad.
-    pub view: f64,
     pub cyl: [Trace; 6],
     /// Shaft steps: time since the interval's start (s), speed at its end (rad/s), crank angle
     /// advanced (rad); `shaft_n` = 0 when the shaft was not run in crank angle.
@@ -314,7 +312,6 @@ impl Default for Traces {
     fn default() -> Self {
         Traces {
             active: false,
-            view: 0.0,
             cyl: [Trace::default(); 6],
             shaft_n: 0,
             shaft: [[0.0; 3]; SHAFT_TRACE_LEN],
@@ -335,7 +332,6 @@ impl Traces {
 impl Snapshot for Traces {
     fn visit(&mut self, s: &mut dyn Slots) {
         self.active.visit(s);
-        self.view.visit(s);
         self.cyl.visit(s);
         s.u64(&mut self.shaft_n);
         self.shaft.visit(s);
@@ -381,7 +377,6 @@ impl EngineCylinders {
     pub(crate) fn begin_trace(&mut self, on: bool) {
         let t = &mut self.traces;
         t.active = on;
-        t.view = 0.0;
         t.shaft_n = 0;
         if !on {
             return;
@@ -396,11 +391,6 @@ impl EngineCylinders {
     /// The engine is at the end of the look-ahead (or has none): read the bank as it is.
     pub(crate) fn end_trace(&mut self) {
         self.traces.active = false;
-    }
-
-    /// The engine's time is `angle` rad of crank angle into the look-ahead.
-    pub(crate) fn view(&mut self, angle: f64) {
-        self.traces.view = angle;
     }
 
     /// Closed coupling inside a look-ahead: shaft speed and crank angle advanced at time `t`
@@ -419,9 +409,9 @@ impl EngineCylinders {
         Some((a[1] + w * (b[1] - a[1]), a[2] + w * (b[2] - a[2])))
     }
 
-    /// Cylinder `i` (0-based) at the engine's time: pressure, temperature, own crank angle and
-    /// the last complete cycle.
-    fn seen(&self, i: usize) -> (f64, f64, f64, &CycleResult) {
+    /// Cylinder `i` (0-based) at the engine's time, `view` rad of crank angle into the
+    /// look-ahead: pressure, temperature, own crank angle and the last complete cycle.
+    fn seen(&self, i: usize, view: f64) -> (f64, f64, f64, &CycleResult) {
         let c = self.bank.cylinder(i);
         let tr = &self.traces;
         if !tr.active {
@@ -432,10 +422,10 @@ impl EngineCylinders {
                 c.last_cycle(),
             );
         }
-        let (p, t) = tr.cyl[i].at(tr.view);
-        let back = (tr.cyl[i].end() - tr.view).max(0.0);
+        let (p, t) = tr.cyl[i].at(view);
+        let back = (tr.cyl[i].end() - view).max(0.0);
         let phi = (c.crank_angle() - back).rem_euclid(2.0 * PI);
-        let last = if tr.view < tr.cycle_end[i] {
+        let last = if view < tr.cycle_end[i] {
             &tr.prev[i]
         } else {
             c.last_cycle()
@@ -493,10 +483,10 @@ impl EngineCylinders {
         }
     }
 
-    /// Tangential force F_T (28) of cylinder `i` (0-based) now, N.
-    pub fn tangential_force(&self, i: usize, p_under: f64, omega: f64) -> f64 {
+    /// Tangential force F_T (28) of cylinder `i` (0-based) now (`view` as in `seen`), N.
+    pub fn tangential_force(&self, i: usize, view: f64, p_under: f64, omega: f64) -> f64 {
         let c = self.bank.cylinder(i);
-        let (p, _, phi, _) = self.seen(i);
+        let (p, _, phi, _) = self.seen(i, view);
         let f = crate::cylinder::forces::forces(
             c.geometry(),
             phi,
@@ -559,7 +549,7 @@ impl Engine {
 
     /// The boundary the cylinders see now (receiver states, speed, actual rack and its fuel).
     pub fn cylinder_boundary(&self) -> Boundary {
-        let x = *self.state();
+        let x = self.state();
         let (_, a) = self.derivatives(&x, RackMode::Normal);
         self.boundary_now(&x, a.rack, a.cyl.fuel_per_cycle)
     }
@@ -608,7 +598,7 @@ impl Engine {
     /// that changes (a reversal, at rest) the bank restarts at the mirrored angle, its
     /// cylinders filled from the receivers.
     fn align_bank(&mut self) {
-        let x = *self.state();
+        let x = self.state();
         let back = self.turning_astern();
         if back == self.cyl.backwards {
             return;
@@ -622,7 +612,7 @@ impl Engine {
 
     fn open_sub_step(&mut self, h: f64, sr: &Surroundings) -> crate::engine::State {
         self.cyl.means.active = false;
-        let x0 = *self.state();
+        let x0 = self.state();
         let (d, a) = self.derivatives_in(sr, &x0, RackMode::Normal);
         let mut b = self.boundary_now(&x0, a.rack, a.cyl.fuel_per_cycle);
         let k1 = self.sub_step_in(sr, h, RackMode::Normal, Some(d));
@@ -658,9 +648,9 @@ impl Engine {
     fn closed_sub_step(&mut self, h: f64) -> crate::engine::State {
         if self.state().omega.abs() < CORRECTED_BELOW {
             let start = self.clone();
-            let x0 = *self.state();
+            let x0 = self.state();
             self.closed_pass(h, None);
-            let x1 = *self.state();
+            let x1 = self.state();
             *self = start;
             let mid = [
                 0.5 * (x0.p_im + x1.p_im),
@@ -676,7 +666,7 @@ impl Engine {
     /// One pass of the closed sub-step; `mid`: the receivers' states (p_im, T_im, p_em, T_em)
     /// the bank sees, else those at the start.
     fn closed_pass(&mut self, h: f64, mid: Option<[f64; 4]>) -> crate::engine::State {
-        let x0 = *self.state();
+        let x0 = self.state();
         let (d0, a) = self.derivatives(&x0, RackMode::Normal);
         let mut b = self.boundary_now(&x0, a.rack, a.cyl.fuel_per_cycle);
         if let Some([p_im, t_im, p_em, t_em]) = mid {
@@ -807,7 +797,7 @@ impl Engine {
             self.rebase_grid();
             return;
         }
-        let x = *self.state();
+        let x = self.state();
         let (_, a) = self.derivatives(&x, RackMode::Normal);
         let b = self.boundary_now(&x, a.rack, a.cyl.fuel_per_cycle);
         self.cyl.bank.reset(&b, x.theta);
@@ -861,7 +851,8 @@ impl Engine {
         } else {
             i - 1
         };
-        let (p, t, _, last) = self.cyl.seen(k);
+        let view = self.angle_into_interval();
+        let (p, t, _, last) = self.cyl.seen(k, view);
         let v = match what {
             CylinderQuantity::Pressure => p,
             CylinderQuantity::Temperature => t,
@@ -871,7 +862,7 @@ impl Engine {
             CylinderQuantity::PeakPressureAngle => last.angle_p_max,
             CylinderQuantity::TangentialForce => {
                 self.cyl
-                    .tangential_force(k, self.state().p_im, self.state().omega.abs())
+                    .tangential_force(k, view, self.state().p_im, self.state().omega.abs())
             }
         };
         if v.is_finite() {

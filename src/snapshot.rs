@@ -71,7 +71,7 @@ pub fn all_finite<T: Snapshot>(t: &mut T) -> bool {
 
 /// Magic bytes and format version at the head of every serialized state.
 pub const MAGIC: &[u8; 8] = b"MDSTATE\0";
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 
 /// Why a byte string could not be read back as a state.
 #[derive(Debug, Clone, PartialEq, Eq)]

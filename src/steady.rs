@@ -58,7 +58,7 @@ impl Engine {
             t_em: t_a + 360.0 * nu,
             gov_integral: 0.0,
         };
-        let x0 = *self.state();
+        let x0 = self.state();
         self.set_blower(blower::switch(false, x0.p_im, p_a, speed));
         let mut rack = nu;
         let mut converged = false;
@@ -67,10 +67,10 @@ impl Engine {
             rack = 0.0;
         }
         while t < SETTLE_TIME_MAX {
-            let before = *self.state();
+            let before = self.state();
             self.sub_step(SUB_STEP, RackMode::HoldSpeed(rack));
             t += SUB_STEP;
-            let x = *self.state();
+            let x = self.state();
             let mut rack_change = 0.0;
             if firing {
                 let (_, a) = self.derivatives(&x, RackMode::HoldSpeed(rack));
@@ -104,7 +104,7 @@ impl Engine {
         if !self.params.governor_enabled || self.inputs.fuel_index < rack {
             self.inputs.fuel_index = rack.min(RACK_MAX);
         }
-        let x = *self.state();
+        let x = self.state();
         let (_, a) = self.derivatives(&x, RackMode::HoldSpeed(rack));
         self.write_outputs(&a);
         let limit = governor::scavenge_limit(speed, x.p_im, x.t_im)

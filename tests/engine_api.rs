@@ -34,7 +34,7 @@ fn snapshot_restore_continues_bit_for_bit() {
     let bytes = to_bytes(&a);
     a.inputs.speed_setpoint = 100.0 * RPM;
     a.step(11.1);
-    let expected = *a.outputs();
+    let expected = a.outputs();
     // Restore into an engine in a quite different state.
     let mut b = Engine::new(EngineParams {
         initial_speed: 70.0 * RPM,
@@ -81,7 +81,7 @@ fn step_splits_into_whole_sub_steps_and_a_remainder() {
     let mut d = Engine::new(EngineParams::default());
     d.step(1e-4);
     d.step(100.0);
-    assert!(all_finite(d.outputs()));
+    assert!(all_finite(&d.outputs()));
 }
 
 /// The sub-step is accurate: a manoeuvre at the internal sub-step matches one integrated at a
@@ -103,7 +103,7 @@ fn sub_step_is_accurate() {
             }
             e.step_exact(dt);
             if (i + 1) % every == 0 {
-                let o = *e.outputs();
+                let o = e.outputs();
                 trace.push((
                     o.shaft_speed,
                     o.scavenge_pressure,
@@ -146,14 +146,14 @@ fn random_inputs_never_give_nan() {
         };
         params.validate().unwrap();
         let mut e = Engine::new(params);
-        assert!(all_finite(e.outputs()), "{:?}", e.outputs());
+        assert!(all_finite(&e.outputs()), "{:?}", e.outputs());
         for _ in 0..60 {
             e.inputs.fuel_index = -0.5 + 2.0 * rng.next();
             e.inputs.load_torque = (rng.next() - 0.3) * 4.0 * MCR_TORQUE;
             e.inputs.speed_setpoint = rng.next() * 2.0 * MCR_SPEED;
             e.step(0.1 + 3.0 * rng.next());
             let o = e.outputs();
-            assert!(all_finite(o), "case {case}: {o:?}");
+            assert!(all_finite(&o), "case {case}: {o:?}");
             assert!(o.shaft_speed >= 0.0 && o.turbocharger_speed >= 0.0);
             assert!((0.0..=1.1).contains(&o.fuel_index_actual));
             assert!((0.0..2.0 * PI).contains(&o.crank_angle));
@@ -170,7 +170,7 @@ fn random_inputs_never_give_nan() {
         e.inputs.fuel_index = fi;
         e.inputs.load_torque = load;
         e.step(5.0);
-        assert!(all_finite(e.outputs()), "{:?}", e.outputs());
+        assert!(all_finite(&e.outputs()), "{:?}", e.outputs());
     }
 }
 
@@ -184,7 +184,7 @@ fn stopped_engine_stays_put_and_zero_speed_is_defined() {
     e.inputs.speed_setpoint = 105.0 * RPM;
     e.step(30.0);
     let o = e.outputs();
-    assert!(all_finite(o));
+    assert!(all_finite(&o));
     // No ignition without turning: a start needs starting air (external drive).
     assert_eq!(o.shaft_speed, 0.0);
     assert_eq!(o.brake_power, 0.0);
@@ -277,7 +277,7 @@ fn dead_slow_and_idle_are_stable() {
         for _ in 0..300 {
             e.step(0.1);
             let o = e.outputs();
-            assert!(all_finite(o));
+            assert!(all_finite(&o));
             lo = lo.min(o.shaft_speed);
             hi = hi.max(o.shaft_speed);
             plo = plo.min(o.exhaust_receiver_pressure);
@@ -313,5 +313,5 @@ fn absurd_parameters_stay_finite() {
     assert!(params.validate().is_err());
     let mut e = Engine::new(params);
     e.step(10.0);
-    assert!(all_finite(e.outputs()), "{:?}", e.outputs());
+    assert!(all_finite(&e.outputs()), "{:?}", e.outputs());
 }

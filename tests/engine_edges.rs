@@ -41,7 +41,7 @@ fn check_with(e: &Engine, what: &str, t_margin: f64) {
     let p = &e.params;
     let t = e.time();
     assert!(
-        numbers(o).iter().all(|x| x.is_finite()),
+        numbers(&o).iter().all(|x| x.is_finite()),
         "{what}, t = {t}: non-finite output {o:?}"
     );
     let t_low = p.ambient_temperature.min(p.cooling_water_temperature) - t_margin;

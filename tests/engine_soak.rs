@@ -97,9 +97,9 @@ fn a_24_hour_voyage_stays_finite_without_drift_or_growth() {
             set_random(&mut e, &mut r);
         }
         e.step(1.0);
-        assert!(finite(e.outputs()), "t = {}: {:?}", e.time(), e.outputs());
+        assert!(finite(&e.outputs()), "t = {}: {:?}", e.time(), e.outputs());
         if s + 1 == HOUR {
-            at_hour_1 = Some(*e.outputs());
+            at_hour_1 = Some(e.outputs());
             rss_after_hour_1 = vm_rss_kib();
             COUNT_HERE.with(|c| c.set(true));
             allocations = ALLOCATIONS.load(Ordering::Relaxed);
@@ -112,7 +112,7 @@ fn a_24_hour_voyage_stays_finite_without_drift_or_growth() {
     assert_eq!(ALLOCATIONS.load(Ordering::Relaxed), before + 1);
     COUNT_HERE.with(|c| c.set(false));
     let rss_end = vm_rss_kib();
-    let (a, b) = (at_hour_1.unwrap(), *e.outputs());
+    let (a, b) = (at_hour_1.unwrap(), e.outputs());
     // Compare every number; the crank angle is a phase (it depends on the whole history).
     let (mut xa, mut xb) = (Vec::new(), Vec::new());
     struct Collect<'a>(&'a mut Vec<f64>);
@@ -185,7 +185,7 @@ fn cylinder_modes_step_without_allocating() {
             let n = ALLOCATIONS.load(Ordering::Relaxed) - before;
             COUNT_HERE.with(|c| c.set(false));
             assert_eq!(n, 0, "{model:?} {coupling:?} at h = {h}: {n} allocations");
-            assert!(finite(e.outputs()));
+            assert!(finite(&e.outputs()));
         }
     }
     // a crash stop with the starting air, in closed coupling: the reversing gear, the bank's
@@ -206,6 +206,6 @@ fn cylinder_modes_step_without_allocating() {
         let n = ALLOCATIONS.load(Ordering::Relaxed) - before;
         COUNT_HERE.with(|c| c.set(false));
         assert_eq!(n, 0, "crash stop, {coupling:?}: {n} allocations");
-        assert!(finite(e.outputs()) && e.outputs().shaft_speed < -45.0 * RPM);
+        assert!(finite(&e.outputs()) && e.outputs().shaft_speed < -45.0 * RPM);
     }
 }

@@ -12,7 +12,7 @@ fn at(load: f64) -> Outputs {
     let (e, r) = steady_state(&EngineParams::default(), n * RPM);
     assert!(r.converged, "no steady state at {load}: {r:?}");
     assert!(r.within_limits, "governor limits bind at {load}: {r:?}");
-    *e.outputs()
+    e.outputs()
 }
 
 fn g_per_kwh(o: &Outputs) -> f64 {
@@ -164,7 +164,7 @@ fn new_engine_starts_steady() {
             ..EngineParams::default()
         };
         let mut e = Engine::new(params);
-        let o0 = *e.outputs();
+        let o0 = e.outputs();
         e.step(60.0);
         let o1 = e.outputs();
         assert!((o1.shaft_speed - o0.shaft_speed).abs() < 0.05 * RPM, "{n}");

@@ -48,7 +48,7 @@ fn paper_manoeuvre_settles_within_30_s() {
         let (t_step, n_set) = schedule[k];
         e.inputs.speed_setpoint = n_set * RPM;
         e.step(dt);
-        let o = *e.outputs();
+        let o = e.outputs();
         assert!(finite(&o), "non-finite output at t = {t}: {o:?}");
         assert!(o.fuel_index_actual >= 0.0 && o.fuel_index_actual <= RACK_MAX);
         let n = o.shaft_speed / RPM;
@@ -106,7 +106,7 @@ fn load_rejection_is_caught_below_overspeed() {
     for _ in 0..(60.0 / 0.01) as usize {
         e.step(0.01);
         let o = e.outputs();
-        assert!(finite(o));
+        assert!(finite(&o));
         peak = peak.max(o.shaft_speed);
         tripped |= o.overspeed_trip;
     }
@@ -132,7 +132,7 @@ fn overload_stops_the_engine_cleanly() {
     for i in 0..(120.0 / 0.05) as usize {
         e.step(0.05);
         let o = e.outputs();
-        assert!(finite(o), "{o:?}");
+        assert!(finite(&o), "{o:?}");
         assert!(o.shaft_speed >= 0.0);
         if o.shaft_speed == 0.0 && stopped_at.is_none() {
             stopped_at = Some(i as f64 * 0.05);
@@ -148,10 +148,10 @@ fn overload_stops_the_engine_cleanly() {
     e.inputs.load_torque = 1e300;
     e.inputs.fuel_index = 5.0;
     e.step(100.0);
-    assert!(finite(e.outputs()) && e.outputs().shaft_speed == 0.0);
+    assert!(finite(&e.outputs()) && e.outputs().shaft_speed == 0.0);
     e.inputs.load_torque = -1e300;
     e.step(100.0);
-    assert!(finite(e.outputs()));
+    assert!(finite(&e.outputs()));
 }
 
 /// Governor off, no load: the engine runs away, the overspeed protection cuts the fuel at
@@ -169,7 +169,7 @@ fn overspeed_trip_cuts_and_resets() {
     let (mut was_tripped, mut latched_below_reset) = (false, false);
     for _ in 0..(60.0 / 0.01) as usize {
         e.step(0.01);
-        let o = *e.outputs();
+        let o = e.outputs();
         assert!(finite(&o));
         peak = peak.max(o.shaft_speed);
         if o.overspeed_trip {
@@ -236,7 +236,7 @@ fn crash_stop_surges_cleanly() {
     for _ in 0..(120.0 / 0.05) as usize {
         e.step(0.05);
         let o = e.outputs();
-        assert!(finite(o), "{o:?}");
+        assert!(finite(&o), "{o:?}");
         surged |= o.surge;
     }
     let o = e.outputs();
