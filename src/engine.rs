@@ -492,6 +492,8 @@ pub(crate) struct Grid {
     cubic: Cubic<8>,
     /// The crank angle turned from t0 to t1, rad.
     dtheta: f64,
+    /// t0, and t1 less the tolerance: the look-ahead's span as the reads and `step` test it.
+    span: (f64, f64),
     /// The surroundings of the last look-ahead and the key they were made for (not saved:
     /// made again after a restore).
     surroundings: Option<(DerivativeKey, Surroundings)>,
@@ -552,6 +554,7 @@ impl Grid {
         let (da, db) = (self.d0.to_array(), self.d1.to_array());
         self.cubic = Cubic::new(&a.to_array(), &da, &b.to_array(), &db, SUB_STEP);
         self.dtheta = dtheta;
+        self.span = (self.t0(), self.t1() - GRID_TOL);
     }
 
     // (k as i64: the signed conversion is one instruction, the unsigned one a dozen)
@@ -649,7 +652,7 @@ impl Engine {
         // the common case at short communication steps: still inside the look-ahead, where
         // the engine only moves its time (the values are read from the look-ahead)
         let t_end = self.time + dt;
-        let inside = self.grid.ahead && positive_finite(dt) && t_end < self.grid.t1() - GRID_TOL;
+        let inside = self.grid.ahead && positive_finite(dt) && t_end < self.grid.span.1;
         if inside && self.params.input_sampling == InputSampling::Grid {
             self.time = t_end;
             return;
@@ -771,7 +774,7 @@ impl Engine {
     /// The fraction of the grid interval the engine's time has reached (inside a look-ahead).
     #[inline(always)]
     fn fraction(&self) -> f64 {
-        (self.time - self.grid.t0()) * (1.0 / SUB_STEP)
+        (self.time - self.grid.span.0) * (1.0 / SUB_STEP)
     }
 
     /// The state at the fraction `s` (0..1) of the grid interval, by cubic Hermite
