@@ -28,7 +28,11 @@
 //! points at `t_r + k SUB_STEP` from the time `t_r` of the last (re)initialisation. `step(dt)`
 //! takes whole sub-steps from grid point to grid point; a communication point between two grid
 //! points t0 < t < t1 is served by a look-ahead: the sub-step t0 -> t1 is taken once (with the
-//! cylinders, whose traces are kept), and every communication point inside it reads
+//! cylinders, whose traces are kept), and a communication point inside it only moves the
+//! engine's time; what is read there is made from the look-ahead when it is read
+//! (`Engine::state`, `Engine::outputs`, the cylinders' outputs; each a pure function of the
+//! look-ahead and the time, inlined, so that a master reading the shaft speed pays for the
+//! shaft speed):
 //! - the states by cubic Hermite interpolation between their values and derivatives at t0 and
 //!   t1 (in closed coupling the shaft speed and crank angle from the shaft steps themselves,
 //!   which carry the speed ripple);
@@ -53,8 +57,8 @@
 //! depend on the communication step at all, bit for bit (test
 //! `grid_points_do_not_depend_on_the_communication_step`). The look-ahead is part of the
 //! engine's state (snapshots restore it bit for bit). Cost: three derivative evaluations per
-//! sub-step and a few dozen multiplications per communication point, where stepping to each
-//! communication point costs four evaluations per call (25 x more at 2 ms).
+//! sub-step, a dozen instructions per communication point and a few per value read, where
+//! stepping to each communication point costs four evaluations per call (25 x more at 2 ms).
 //!
 //! Where inputs must act at the communication point they are set at (a master that steps in
 //! load torque or needs the exact response to it), `EngineParams::input_sampling =
