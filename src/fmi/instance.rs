@@ -494,7 +494,7 @@ impl Instance {
     pub fn do_step(&mut self, t: f64, h: f64) -> R {
         const NAME: &str = "fmi2DoStep";
         self.check(Func::DoStep, NAME)?;
-        if !(h.is_finite() && h > 0.0) {
+        if !(h > 0.0 && h < f64::INFINITY) {
             return Err(self.fail(
                 Fmi2Status::Error,
                 &format!("{NAME}: communicationStepSize = {h} must be finite and > 0"),
