@@ -354,12 +354,7 @@ fn time_fmu(settings: &[(u32, i32)], h: f64, sim_seconds: f64, reads: &[u32]) ->
 fn table_fmu(sim: f64) {
     use marine_diesel::fmi::variables::table;
     let vr = |n: &str| table().by_name(n).expect(n).vr;
-    let all: Vec<u32> = table()
-        .variables()
-        .iter()
-        .filter(|v| v.is_real())
-        .map(|v| v.vr)
-        .collect();
+    let all: Vec<u32> = table().real_value_references();
     println!(
         "\n(5) through the FMU's C functions, real-time factor, {sim} s simulated, best of {} \
          interleaved",

@@ -53,12 +53,7 @@ fn main() {
     let name = CString::new("loop").unwrap();
     let guid = CString::new(marine_diesel::fmi::guid()).unwrap();
     let res = CString::new("file:///tmp/resources").unwrap();
-    let outs: Vec<u32> = table()
-        .variables()
-        .iter()
-        .filter(|v| v.is_real())
-        .map(|v| v.vr)
-        .collect();
+    let outs: Vec<u32> = table().real_value_references();
     let vr = |n: &str| table().by_name(n).unwrap().vr;
     let (fuel, load, set) = (vr("fuelIndex"), vr("loadTorque"), vr("speedSetpoint"));
     let shaft = outs.iter().position(|&v| v == vr("shaftSpeed")).unwrap();

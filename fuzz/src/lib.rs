@@ -79,12 +79,7 @@ pub unsafe fn initialize(c: Fmi2Component) {
 /// `c` is an instance returned by [`instantiate`] and not freed.
 pub unsafe fn assert_finite_outputs(c: Fmi2Component) {
     use marine_diesel::fmi::variables::table;
-    let vrs: Vec<u32> = table()
-        .variables()
-        .iter()
-        .filter(|v| v.is_real())
-        .map(|v| v.vr)
-        .collect();
+    let vrs: Vec<u32> = table().real_value_references();
     let mut out = vec![0.0; vrs.len()];
     let s = fmi2GetReal(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr());
     if s == Fmi2Status::Ok {

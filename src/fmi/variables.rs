@@ -193,6 +193,16 @@ impl Table {
         Some(i as usize)
     }
 
+    /// The value references of every Real variable, in table order (what an importer that
+    /// logs everything reads).
+    pub fn real_value_references(&self) -> Vec<u32> {
+        self.vars
+            .iter()
+            .filter(|v| v.is_real())
+            .map(|v| v.vr)
+            .collect()
+    }
+
     pub fn by_name(&self, name: &str) -> Option<&Variable> {
         self.vars.iter().find(|v| v.name == name)
     }
