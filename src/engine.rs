@@ -165,8 +165,22 @@ pub struct Outputs {
 }
 
 impl Outputs {
+    /// The outputs that are states, and those made from the torques and flows at the shaft
+    /// speed (shared by the grid points and the points between them).
+    #[inline]
+    fn set_states(&mut self, x: &State) {
+        self.shaft_speed = x.omega;
+        self.crank_angle = x.theta;
+        self.turbocharger_speed = x.omega_tc;
+        self.scavenge_pressure = x.p_im;
+        self.scavenge_temperature = x.t_im;
+        self.exhaust_receiver_pressure = x.p_em;
+        self.exhaust_receiver_temperature = x.t_em;
+        self.derive_powers(x.omega);
+    }
+
     /// Powers, SFOC and mechanical efficiency from the torques and the fuel flow at shaft speed
-    /// `omega` (shared by the grid points and the interpolated communication points).
+    /// `omega`.
     #[inline]
     fn derive_powers(&mut self, omega: f64) {
         self.brake_power = self.brake_torque * omega;
@@ -1189,7 +1203,6 @@ impl Engine {
         let x = self.x;
         let o = &mut self.outputs;
         let turb = a.turb;
-        o.shaft_speed = x.omega;
         o.indicated_torque = a.cams * a.cyl.torque;
         o.friction_torque = a.friction;
         o.starting_air_torque = a.cams * a.starting_air.torque;
@@ -1201,12 +1214,7 @@ impl Engine {
         o.fuel_mass_flow = a.cyl.fuel_flow;
         o.fuel_per_cycle = a.cyl.fuel_per_cycle;
         o.fuel_index_actual = a.rack;
-        o.scavenge_pressure = x.p_im;
-        o.scavenge_temperature = x.t_im;
-        o.exhaust_receiver_pressure = x.p_em;
-        o.exhaust_receiver_temperature = x.t_em;
         o.turbine_outlet_temperature = turb.outlet_temperature;
-        o.turbocharger_speed = x.omega_tc;
         o.compressor_pressure_ratio = a.pi_c;
         o.compressor_mass_flow = a.m_c;
         o.compressor_efficiency = a.eta_c;
@@ -1214,7 +1222,6 @@ impl Engine {
         o.cylinder_air_flow = a.cyl.air_flow;
         o.excess_air_ratio = a.cyl.alpha;
         o.indicated_efficiency = a.cyl.eta_i;
-        o.crank_angle = x.theta;
         o.blower_on = self.blower_on;
         o.surge = a.surge;
         o.overspeed_trip = self.overspeed_trip;
@@ -1227,7 +1234,7 @@ impl Engine {
         o.turbine_efficiency = turb.efficiency;
         o.turbine_expansion_ratio = turb.expansion_ratio;
         o.blower_pressure_rise = a.dp_blower;
-        o.derive_powers(x.omega);
+        o.set_states(&x);
     }
 
     /// Whether the integration grid is consistent with the engine's time; the look-ahead's
@@ -1305,14 +1312,7 @@ fn interpolate_outputs(a: &Outputs, b: &Outputs, s: f64, x: &State) -> Outputs {
         starting_air_torque,
         starting_air_mass_flow
     );
-    o.shaft_speed = x.omega;
-    o.crank_angle = x.theta;
-    o.turbocharger_speed = x.omega_tc;
-    o.scavenge_pressure = x.p_im;
-    o.scavenge_temperature = x.t_im;
-    o.exhaust_receiver_pressure = x.p_em;
-    o.exhaust_receiver_temperature = x.t_em;
-    o.derive_powers(x.omega);
+    o.set_states(x);
     o
 }
 
