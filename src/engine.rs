@@ -486,21 +486,20 @@ pub struct Engine {
 }
 
 /// The integration grid: grid points at `origin + k SUB_STEP`. Between a grid point t0 and the
-/// next, t1, the look-ahead holds the states and their derivatives at both ends and the
-/// outputs at t0; `Engine::x` and `Engine::outputs` are those at t1, and `Engine::state` and
+/// next, t1, the look-ahead holds the state, its derivative and the outputs at t0 and the
+/// derivative at t1; `Engine::x` and `Engine::outputs` are those at t1, and `Engine::state` and
 /// `Engine::outputs()` interpolate to the engine's time when read. Without a look-ahead the
 /// engine is at t0 and `Engine::x` is the integration state there.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Grid {
     origin: f64,
     k: u64,
-    /// The sub-step from t0 to t1 has been taken (`x1`, `d1`, the engine's own state and
-    /// outputs and the cylinders are at t1).
+    /// The sub-step from t0 to t1 has been taken (`d1`, the engine's own state and outputs
+    /// and the cylinders are at t1).
     pub(crate) ahead: bool,
     x0: State,
     d0: State,
     out0: Outputs,
-    x1: State,
     d1: State,
     /// `d1` may serve as the next look-ahead's first stage if the inputs and parameters it
     /// read are still those it was computed with.
@@ -550,11 +549,11 @@ impl DerivativeKey {
 const GRID_TOL: f64 = 1e-7;
 
 impl Grid {
-    /// The interval's cubic between its ends (made once per look-ahead and after a restore):
-    /// the crank angle from 0 to the angle turned, unwrapped the way the shaft turned (both
-    /// ends are in [0, 2 pi)).
-    fn shape(&mut self) {
-        let (a, b) = (&self.x0, &self.x1);
+    /// The interval's cubic between its ends, `x1` the engine's state at t1 (made once per
+    /// look-ahead and after a restore): the crank angle from 0 to the angle turned, unwrapped
+    /// the way the shaft turned (both ends are in [0, 2 pi)).
+    fn shape(&mut self, x1: &State) {
+        let (a, b) = (&self.x0, x1);
         let backwards = a.omega + b.omega < 0.0;
         let mut dtheta = b.theta - a.theta;
         if backwards {
@@ -592,7 +591,6 @@ impl Snapshot for Grid {
         self.x0.visit(s);
         self.d0.visit(s);
         self.out0.visit(s);
-        self.x1.visit(s);
         self.d1.visit(s);
         self.reusable.visit(s);
         let k = &mut self.key1;
@@ -606,8 +604,7 @@ impl Snapshot for Grid {
         {
             s.invalid("cylinder model code of the look-ahead");
         }
-        // derived from the ends
-        self.shape();
+        // not saved: made again (the cubic by `Engine::visit`, which has the end at t1)
         self.surroundings = None;
     }
 }
@@ -771,12 +768,11 @@ impl Engine {
         g.surroundings = Some((key, sr));
         g.x0 = x0;
         g.d0 = d0;
-        g.x1 = self.x;
         g.d1 = d1;
         g.ahead = true;
         g.reusable = true;
         g.key1 = key;
-        g.shape();
+        g.shape(&self.x);
     }
 
     /// Move to the end of the look-ahead: t1 becomes the grid point.
@@ -784,8 +780,7 @@ impl Engine {
         let g = &mut self.grid;
         g.ahead = false;
         g.k += 1;
-        // (the engine's own outputs are those at t1 since the look-ahead)
-        self.x = g.x1;
+        // (the engine's own state and outputs are those at t1 since the look-ahead)
         self.cyl.end_trace();
     }
 
@@ -802,7 +797,7 @@ impl Engine {
     #[inline(always)]
     fn state_between(&self, s: f64) -> (State, f64) {
         let g = &self.grid;
-        let (a, b, dtheta) = (&g.x0, &g.x1, g.dtheta);
+        let (a, b, dtheta) = (&g.x0, &self.x, g.dtheta);
         let mut x = State::from_array(g.cubic.at(s));
         // closed coupling: the shaft ran in crank angle; its speed and angle come from there
         if let Some((omega, angle)) = self.cyl.shaft_at(s * SUB_STEP) {
@@ -1249,7 +1244,7 @@ impl Engine {
                 self.time
             ));
         }
-        Ok(g.ahead.then_some([&g.x0, &g.x1]))
+        Ok(g.ahead.then_some([&g.x0, &self.x]))
     }
 
     /// The integration state inside a sub-step (no rebase).
@@ -1333,6 +1328,8 @@ impl Snapshot for Engine {
         self.cyl.visit(s);
         self.sur.visit(s);
         self.grid.visit(s);
+        // derived from the look-ahead's ends (the one at t1 is the engine's state)
+        self.grid.shape(&self.x);
     }
 }
 
