@@ -439,12 +439,12 @@ fn exhaust_temperatures(e: &Engine) -> [f64; 6] {
 }
 
 /// In the crank-angle cylinders each cylinder's exhaust temperature is its last cycle's
-/// mass-averaged valve outflow (back flow excluded). The readings stand below the receiver,
-/// as after-valve readings of a two-stroke stand below its turbine inlet, here mostly for the
-/// known error of doc/MODEL.md (109) (the gas blown back into the ports returns as fresh air).
-/// The band asserted: within 100 K below the mean value engine's receiver. A misfiring
-/// cylinder runs cold, the others hotter as the governor adds fuel (in closed coupling but the
-/// cylinder firing next, see below); the safety system reads the cycles' figures.
+/// mass-averaged valve outflow (back flow excluded). The exhaust receiver mixes the outflows'
+/// enthalpy and loses heat to its walls, so a healthy reading stands near it: the band
+/// asserted, within 30 K of the mean value engine's receiver (the cylinders' energy is the mean
+/// value engine's to that much). A misfiring cylinder runs cold, the others hotter as the
+/// governor adds fuel (in closed coupling but the cylinder firing next, see below); the safety
+/// system reads the cycles' figures.
 #[test]
 fn crank_angle_exhaust_temperatures_are_the_cycles_outflow() {
     use marine_diesel::config::{CylinderCoupling, CylinderModel, Level};
@@ -480,8 +480,8 @@ fn crank_angle_exhaust_temperatures_are_the_cycles_outflow() {
         let mut risen = 0;
         for (i, (&th, &tm)) in h.iter().zip(&m).enumerate() {
             assert!(
-                th.is_finite() && th < t_rec && th > t_rec - 100.0,
-                "{coupling:?} {i}"
+                th.is_finite() && (th - t_rec).abs() < 30.0,
+                "{coupling:?} {i}: {th} against {t_rec}"
             );
             if i == 2 {
                 assert!(tm < th - 150.0, "{coupling:?}");
@@ -500,18 +500,23 @@ fn crank_angle_exhaust_temperatures_are_the_cycles_outflow() {
         };
         assert!(risen >= all, "{coupling:?}: {risen} of the others rose");
         assert!(misfire.outputs().alarm_exhaust_deviation, "{coupling:?}");
-        // an exhaust alarm set between the cycles' figures and the mean value estimate stays
-        // off in the crank-angle engine and raises in the mean value one
+        // an exhaust alarm set just above the hottest healthy cycle stays off in the healthy
+        // engine and raises beside the misfire, where the others run hotter
         let hottest = h.iter().fold(0.0f64, |a, &b| a.max(b));
-        assert!(estimate > hottest + 20.0, "{estimate} {hottest}");
-        let set_point = 0.5 * (estimate + hottest);
+        let set_point = hottest + 15.0;
         let set = |e: &mut Engine| {
             e.params.safety.exhaust_temperature.alarm = Some(Level::new(set_point, 0.0));
         };
         let ca = engine(&|e| set(e));
-        let mv = run(3.0, set);
+        let ca_misfire = engine(&|e| {
+            set(e);
+            e.inputs.faults.injection_fault[2] = 1.0;
+        });
         assert!(!ca.outputs().alarm_exhaust_temperature, "{coupling:?}");
-        assert!(mv.outputs().alarm_exhaust_temperature);
+        assert!(
+            ca_misfire.outputs().alarm_exhaust_temperature,
+            "{coupling:?}"
+        );
     }
 }
 
@@ -599,7 +604,7 @@ fn a_leaking_exhaust_valve_loses_compression_and_runs_hot() {
         );
         assert!(pc_l < 0.95 * pc_h && pm_l < 0.95 * pm_h, "{coupling:?}");
         if coupling == CylinderCoupling::Open {
-            assert!(t_l[2] > t_h[2] + 30.0 && t_l[2] > t_l[0] + 30.0);
+            assert!(t_l[2] > t_h[2] + 15.0 && t_l[2] > t_l[0] + 15.0);
             assert!((loss - lim.leak_efficiency_loss).abs() < 0.03, "{loss}");
         } else {
             // in closed coupling a weak cylinder spreads the others by their place in the

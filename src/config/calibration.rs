@@ -19,6 +19,8 @@ pub struct Calibration {
     #[serde(default)]
     pub turbine: CalTurbine,
     #[serde(default)]
+    pub friction: CalFriction,
+    #[serde(default)]
     pub cylinder: CalCylinder,
 }
 
@@ -62,6 +64,14 @@ pub struct CalTurbine {
     pub area_m2: Option<f64>,
     pub eta_max: Option<f64>,
     pub bsr_opt: Option<f64>,
+}
+
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CalFriction {
+    /// Friction mean effective pressure at the rated speed, Pa.
+    #[serde(rename = "rated_fmep_Pa")]
+    pub rated_fmep_pa: Option<f64>,
 }
 
 #[derive(Debug, Clone, Default, PartialEq, Deserialize)]

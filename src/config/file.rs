@@ -452,6 +452,13 @@ impl Calibration {
             "",
         )?;
         within("cylinder.woschni_scale", y.woschni_scale, 0.05, 3.0, "")?;
+        within(
+            "friction.rated_fmep_Pa",
+            probe.friction.rated_fmep,
+            0.2e5,
+            4e5,
+            " Pa",
+        )?;
         within("delivery.eta_v", probe.delivery.eta_v, 0.3, 2.0, "")?;
         within(
             "delivery.scavenging",
@@ -535,6 +542,7 @@ impl Calibration {
         set(&mut s.turbine.area, t.area_m2);
         set(&mut s.turbine.eta_max, t.eta_max);
         set(&mut s.turbine.bsr_opt, t.bsr_opt);
+        set(&mut s.friction.rated_fmep, self.friction.rated_fmep_pa);
         self.cylinder.apply(&mut s.cylinder);
     }
 }

@@ -135,8 +135,8 @@ pub struct Friction {
     pub p0: f64,
     /// Speed over which the Coulomb part ramps in, rad/s.
     pub ramp_speed: f64,
-    /// Friction mean effective pressure at the rated speed, Pa: 1.15 bar (mechanical
-    /// efficiency ~0.94, usual for large two-strokes).
+    /// Friction mean effective pressure at the rated speed, Pa: calibrated, within the
+    /// mechanical efficiencies usual for large two-strokes (about 0.9-0.95).
     pub rated_fmep: f64,
     /// Share of `rated_fmep` in the n^2 term at the rated speed.
     pub quadratic_share: f64,
@@ -422,7 +422,7 @@ impl Default for EngineSpec {
             friction: Friction {
                 p0: 0.1e5,
                 ramp_speed: 0.5 * PI / 30.0,
-                rated_fmep: 1.15e5,
+                rated_fmep: CAL,
                 quadratic_share: 0.5,
             },
             shaft: Shaft {

@@ -12,11 +12,11 @@ use super::cycle::CycleResult;
 use super::flows::InstantFlows;
 use super::forces::torque;
 use super::gas_exchange::{orifice, port_cda, valve_cda};
-use super::gas_props::{enthalpy, props, R_GAS};
+use super::gas_props::{enthalpy, props, H_AT_REF, R_GAS};
 use super::heat_transfer::{gas_velocity, woschni, woschni_factor};
 use super::injection::{ignition_delay, start_of_injection};
 use super::record::{CycleRecord, A_HEX, A_HSC, A_MBEX, A_MEX, A_MEXP, A_MSC, A_QF, A_QW};
-use super::record::{A_TEX, A_TQ, A_W, M, MB, NACC, NY, T};
+use super::record::{A_TEX, A_TQ, A_W, M, MB, NACC, NS, NY, SB, SH, SM, T};
 use super::trace::Trace;
 use super::wiebe::DoubleWiebe;
 use crate::config::CylinderParams;
@@ -25,6 +25,13 @@ use crate::snapshot::{Slots, Snapshot};
 use std::f64::consts::PI;
 
 const TWO_PI: f64 = 2.0 * PI;
+
+/// Crank angle over which the port slug's share of an inflow falls to nothing as it empties,
+/// rad (doc/MODEL.md (154)): a smooth end within the 1 deg step that keeps it non-negative.
+const SLUG_RAMP: f64 = 10.0 * PI / 180.0;
+/// The slug's largest mass as a share of the charge: what the ports push out beyond it (in a
+/// reversal, reverse scavenging) spills into the scavenge receiver.
+const SLUG_MAX_SHARE: f64 = 0.5;
 
 /// Per-advance constants derived from the boundary.
 struct Ctx {
@@ -69,7 +76,9 @@ pub struct Cylinder {
     phase: f64,
     /// Own crank angle, rad, in [pi, 3 pi).
     phi: f64,
-    y: [f64; 3],
+    /// The charge (mass, temperature, burnt mass) and the port slug (mass, enthalpy, burnt
+    /// mass), indexed as in `record`.
+    y: [f64; NS],
     /// Volume at phi, m^3 (cached: V(phi) costs a sin/cos and a sqrt).
     vol: f64,
     /// Burnt fraction of the exhaust receiver gas (backflow), from this cylinder's outflow.
@@ -120,6 +129,23 @@ fn cycle_angle(a: f64) -> f64 {
     (a - PI).rem_euclid(TWO_PI) + PI
 }
 
+/// An inflow `dm` through the ports at state `y`: the share w of it that is the port slug's
+/// gas, and that gas's specific enthalpy and burnt fraction (154). The share falls from 1 as
+/// the slug holds less than SLUG_RAMP of the inflow, so the slug empties smoothly.
+#[inline]
+fn slug_share(y: &[f64; NY], dm: f64, h_scav: f64) -> (f64, f64, f64) {
+    let m = y[SM];
+    if m <= 1e-9 {
+        return (0.0, h_scav, 0.0);
+    }
+    let w = if dm > 0.0 {
+        (m / (dm * SLUG_RAMP)).min(1.0)
+    } else {
+        1.0
+    };
+    (w, y[SH] / m, (y[SB] / m).clamp(0.0, 1.0))
+}
+
 impl Cylinder {
     /// A cylinder whose firing TDC comes `phase` rad of crank angle after cylinder 1's, placed
     /// at crank angle 0 (cylinder 1 at TDC) with a motored charge of MCR scavenge air.
@@ -130,7 +156,7 @@ impl Cylinder {
             geom,
             phase,
             phi: PI,
-            y: [0.0; 3],
+            y: [0.0; NS],
             vol: 1.0,
             x_exh: 0.5,
             rec: CycleRecord::default(),
@@ -162,6 +188,10 @@ impl Cylinder {
             && self.y[M] < 1e3
             && (100.0..=5000.0).contains(&self.y[T])
             && (0.0..=self.y[M]).contains(&self.y[MB])
+            && (0.0..1e3).contains(&self.y[SM])
+            && (0.0..=self.y[SM]).contains(&self.y[SB])
+            && self.y[SH] >= 0.0
+            && self.y[SH] < 1e12
             && self.vol > 0.0
             && self.vol < 10.0
             && (0.0..=1.0).contains(&self.x_exh)
@@ -191,7 +221,7 @@ impl Cylinder {
         let temp = t0 * ratio.powf(0.35);
         let p = p0 * ratio.powf(1.35);
         let m = p * k.volume / (R_GAS * temp);
-        self.y = [m, temp, 0.0];
+        self.y = [m, temp, 0.0, 0.0, 0.0, 0.0];
         self.vol = k.volume;
         self.x_exh = 0.5;
         self.rec = CycleRecord::default();
@@ -231,6 +261,10 @@ impl Cylinder {
     /// Gas mass, kg.
     pub fn mass(&self) -> f64 {
         self.y[M]
+    }
+    /// Gas held in the ports (the port slug of doc/MODEL.md (154)), kg.
+    pub fn port_slug_mass(&self) -> f64 {
+        self.y[SM]
     }
     /// Burnt-gas mass fraction of the charge.
     pub fn burnt_fraction(&self) -> f64 {
@@ -327,16 +361,22 @@ impl Cylinder {
         }
         let dqf = p.lower_heating_value * p.combustion_efficiency * dmf;
 
-        // scavenge ports: positive into the cylinder
+        // scavenge ports: positive into the cylinder; an inflow takes the port slug back first
+        // and an outflow joins it (154)
         let cda_p = port_cda(p, g, kin.x);
         let (mut dm_p, mut h_p, mut x_p) = (0.0, 0.0, 0.0);
+        let mut d_slug = [0.0; 3];
         if cda_p > 0.0 {
             dm_p = orifice(cda_p, c.p_scav, c.t_scav, pres, temp, c.k_scav, pr.kappa) * inv_omega;
             if dm_p >= 0.0 {
-                h_p = c.h_scav;
+                let (w, h_s, x_s) = slug_share(y, dm_p, c.h_scav);
+                h_p = w * h_s + (1.0 - w) * c.h_scav;
+                x_p = w * x_s;
+                d_slug = [-w * dm_p, -w * dm_p * h_s, -w * dm_p * x_s];
             } else {
                 h_p = h_cyl;
                 x_p = x;
+                d_slug = [-dm_p, -dm_p * h_cyl, -dm_p * x];
             }
         }
         // exhaust valve: positive into the cylinder (backflow); a leak (149) passes where the
@@ -403,6 +443,9 @@ impl Cylinder {
         d[M] = dm;
         d[T] = dtemp;
         d[MB] = dmb;
+        d[SM] = d_slug[0];
+        d[SH] = d_slug[1];
+        d[SB] = d_slug[2];
         d[A_MSC] = dm_p;
         d[A_HSC] = h_p * dm_p;
         d[A_MEX] = -dm_v;
@@ -516,6 +559,7 @@ impl Cylinder {
         let closed_to = TWO_PI + self.params.evo + c.valve_shift;
         let coarse = h0 * self.params.closed_step_factor.clamp(1.0, 3.0);
         let mut acc = [0.0; NACC];
+        let slug0 = (self.y[SM], self.y[SH]);
         let mut left = dphi;
         while left > 1e-12 {
             let hmax = if self.phi >= closed_from
@@ -547,20 +591,23 @@ impl Cylinder {
         }
         fl.dphi = dphi;
         fl.dt = dphi / c.omega;
-        fl.scav_mass_in = acc[A_MSC - 3];
-        fl.scav_enthalpy_in = acc[A_HSC - 3];
-        fl.exh_mass_out = acc[A_MEX - 3];
-        fl.exh_enthalpy_out = acc[A_HEX - 3];
-        fl.exh_outflow = acc[A_MEXP - 3];
+        // what came from the scavenge receiver: the ports' net flow and what the slug kept;
+        // enthalpies sensible, referred to 298.15 K (h of gas_props is not zero there)
+        let a = |i: usize| acc[i - NS];
+        fl.scav_mass_in = a(A_MSC) + self.y[SM] - slug0.0;
+        fl.scav_enthalpy_in = a(A_HSC) + self.y[SH] - slug0.1 - H_AT_REF * fl.scav_mass_in;
+        fl.exh_mass_out = a(A_MEX);
+        fl.exh_enthalpy_out = a(A_HEX) - H_AT_REF * fl.exh_mass_out;
+        fl.exh_outflow = a(A_MEXP);
         fl.exh_temperature = if fl.exh_outflow > 1e-12 {
-            acc[A_TEX - 3] / fl.exh_outflow
+            a(A_TEX) / fl.exh_outflow
         } else {
             self.y[T]
         };
-        fl.torque = acc[A_TQ - 3] / dphi;
-        fl.work = acc[A_W - 3];
+        fl.torque = a(A_TQ) / dphi;
+        fl.work = a(A_W);
         fl.fuel_mass =
-            acc[A_QF - 3] / (self.params.lower_heating_value * self.params.combustion_efficiency);
+            a(A_QF) / (self.params.lower_heating_value * self.params.combustion_efficiency);
         fl
     }
 
@@ -586,7 +633,7 @@ impl Cylinder {
         let p0 = self.pressure();
         let t0 = self.y[T];
         let mut y0 = [0.0; NY];
-        y0[..3].copy_from_slice(&self.y);
+        y0[..NS].copy_from_slice(&self.y);
         let kin0 = match self.kin_cache.0 {
             Some((phi, k)) if phi.to_bits() == phi0.to_bits() => k,
             _ => self.geom.at(phi0),
@@ -600,14 +647,15 @@ impl Cylinder {
         y1[MB] = y1[MB].clamp(0.0, y1[M]);
         let kin1 = self.geom.at(phi0 + h);
         let (k2, _, v1) = self.rhs(phi0 + h, &kin1, &y1, c, Some(hw));
-        for i in 0..3 {
+        for i in 0..NS {
             self.y[i] += 0.5 * h * (k1[i] + k2[i]);
         }
         self.y[M] = self.y[M].max(1e-6);
         self.y[T] = self.y[T].clamp(150.0, 4000.0);
         self.y[MB] = self.y[MB].clamp(0.0, self.y[M]);
+        self.bound_slug();
         for i in 0..NACC {
-            let d = 0.5 * h * (k1[i + 3] + k2[i + 3]);
+            let d = 0.5 * h * (k1[i + NS] + k2[i + NS]);
             acc[i] += d;
             self.rec.acc[i] += d;
         }
@@ -628,12 +676,30 @@ impl Cylinder {
         self.rec.latch((phi0, p0), end, y, g, p, c.valve_shift);
     }
 
+    /// Keep the port slug physical after a step: nothing below a microgram, its burnt mass
+    /// within its mass, and what exceeds SLUG_MAX_SHARE of the charge spilled into the
+    /// scavenge receiver (the advance's fresh flow counts it as flowing back there).
+    fn bound_slug(&mut self) {
+        let y = &mut self.y;
+        if y[SM] < 1e-9 {
+            (y[SM], y[SH], y[SB]) = (0.0, 0.0, 0.0);
+            return;
+        }
+        let cap = SLUG_MAX_SHARE * y[M];
+        if y[SM] > cap {
+            let keep = cap / y[SM];
+            (y[SM], y[SH], y[SB]) = (cap, y[SH] * keep, y[SB] * keep);
+        }
+        y[SH] = y[SH].max(0.0);
+        y[SB] = y[SB].clamp(0.0, y[SM]);
+    }
+
     /// Close the cycle at BDC: results, composition memory, a fresh record.
     fn finish_cycle(&mut self) {
         let complete = self.cycles > 0 || !self.first_partial;
         let (y, g, p) = (&self.y, &self.geom, &self.params);
         self.last = self.rec.result(y, g, p, complete, self.last_step);
-        let a = |i: usize| self.rec.acc[i - 3];
+        let a = |i: usize| self.rec.acc[i - NS];
         if a(A_MEX) > 1e-9 {
             self.x_exh = (a(A_MBEX) / a(A_MEX)).clamp(0.0, 1.0);
         }

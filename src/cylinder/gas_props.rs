@@ -12,6 +12,9 @@
 /// Gas constant of air and of the products, J/(kg K): the mean value engine's air.
 pub use crate::physics::gas::R_AIR as R_GAS;
 const T_REF: f64 = 298.15;
+/// Specific enthalpy at 298.15 K, J/kg: u is zero there, h = u + R T is not; subtracted where
+/// an enthalpy flow leaves for the receivers, whose energy is sensible from 298.15 K.
+pub const H_AT_REF: f64 = R_GAS * T_REF;
 
 // cp = a + b t + c t^2 with t = T / 1000 K
 const AIR: [f64; 3] = [930.6, 263.6, -52.2];

@@ -11,24 +11,29 @@ use crate::snapshot::{Slots, Snapshot};
 use std::f64::consts::PI;
 
 const TWO_PI: f64 = 2.0 * PI;
-pub(super) const NY: usize = 14;
-// state
+// state: the charge, then the port slug (doc/MODEL.md (154)): gas the cylinder pushed out into
+// its ports, which its next inflow takes back first
+pub(super) const NS: usize = 6;
 pub(super) const M: usize = 0;
 pub(super) const T: usize = 1;
 pub(super) const MB: usize = 2;
-// accumulators (integrated, not fed back)
-pub(super) const A_MSC: usize = 3; // mass in through the ports (net)
-pub(super) const A_HSC: usize = 4; // enthalpy in through the ports (net)
-pub(super) const A_MEX: usize = 5; // mass out through the valve (net)
-pub(super) const A_HEX: usize = 6; // enthalpy out through the valve (net)
-pub(super) const A_MBEX: usize = 7; // burnt gas out through the valve (net)
-pub(super) const A_MEXP: usize = 8; // mass out through the valve (outflow only)
-pub(super) const A_TEX: usize = 9; // integral of T dm over the outflow
-pub(super) const A_W: usize = 10; // p dV
-pub(super) const A_QW: usize = 11; // wall heat
-pub(super) const A_QF: usize = 12; // heat release
-pub(super) const A_TQ: usize = 13; // torque integral over phi
-pub(super) const NACC: usize = NY - 3;
+pub(super) const SM: usize = 3; // slug mass
+pub(super) const SH: usize = 4; // slug enthalpy (h of gas_props)
+pub(super) const SB: usize = 5; // slug burnt mass
+                                // accumulators (integrated, not fed back)
+pub(super) const A_MSC: usize = 6; // mass in through the ports (net)
+pub(super) const A_HSC: usize = 7; // enthalpy in through the ports (net)
+pub(super) const A_MEX: usize = 8; // mass out through the valve (net)
+pub(super) const A_HEX: usize = 9; // enthalpy out through the valve (net)
+pub(super) const A_MBEX: usize = 10; // burnt gas out through the valve (net)
+pub(super) const A_MEXP: usize = 11; // mass out through the valve (outflow only)
+pub(super) const A_TEX: usize = 12; // integral of T dm over the outflow
+pub(super) const A_W: usize = 13; // p dV
+pub(super) const A_QW: usize = 14; // wall heat
+pub(super) const A_QF: usize = 15; // heat release
+pub(super) const A_TQ: usize = 16; // torque integral over phi
+pub(super) const NY: usize = 17;
+pub(super) const NACC: usize = NY - NS;
 
 /// What is latched or recorded within the running cycle.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -74,7 +79,7 @@ impl CycleRecord {
         &mut self,
         (phi0, p0): (f64, f64),
         (phi1, p1): (f64, f64),
-        y: &[f64; 3],
+        y: &[f64; NS],
         geom: &Geometry,
         params: &CylinderParams,
         valve_shift: f64,
@@ -131,14 +136,14 @@ impl CycleRecord {
     /// start; `last_step`: the integration step, rad (the peak's refinement).
     pub(super) fn result(
         &self,
-        y: &[f64; 3],
+        y: &[f64; NS],
         geom: &Geometry,
         params: &CylinderParams,
         complete: bool,
         last_step: f64,
     ) -> CycleResult {
         let (p, r) = (params, self);
-        let a = |i: usize| r.acc[i - 3];
+        let a = |i: usize| r.acc[i - NS];
         let vd = geom.swept_volume;
         let fuel = a(A_QF) / (p.lower_heating_value * p.combustion_efficiency);
         let m = y[M];

@@ -35,6 +35,6 @@ mod tests {
         // The Coulomb part: friction does not vanish with the speed.
         assert!(fmep(s.friction.ramp_speed, &s) >= s.friction.p0);
         let p105 = fmep(w, &s);
-        assert!((p105 - 1.15e5).abs() < 1.0, "{p105}");
+        assert!((p105 - s.friction.rated_fmep).abs() < 1.0, "{p105}");
     }
 }

@@ -142,6 +142,11 @@ pub fn calibrate(
     let frees: Vec<&'static Free> = ALL
         .iter()
         .filter(|f| informing_points(f, &fitting) >= f.min_points)
+        .filter(|f| {
+            f.requires
+                .iter()
+                .all(|q| fitting.iter().any(|t| t.key == *q))
+        })
         .collect();
     // The freed constants start at their scaled values, not at a calibration's (which may
     // have seen the held-out point): the fit owes nothing to an earlier one.
@@ -196,8 +201,8 @@ pub fn calibrate(
     })?;
     let fitted: Vec<f64> = values(&fit.x).into_iter().map(round).collect();
     let mut calibration = with_values(start, &base, &frees, &fitted);
-    // the VIT level is written as its three points: round those too
-    if frees.iter().any(|f| f.key == "cylinder.vit_soi_deg") {
+    // the VIT level and tilt are written as its three points: round those too
+    if frees.iter().any(|f| f.key.starts_with("cylinder.vit_soi")) {
         if let Some(v) = calibration.cylinder.vit_soi_deg.as_mut() {
             *v = v.map(round);
         }

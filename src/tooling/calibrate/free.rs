@@ -5,13 +5,16 @@
 //! efficiency the scavenge pressure, the turbine's area the exhaust receiver pressure, its
 //! efficiency the temperature after it, the indicated efficiency the SFOC, the exhaust
 //! constant the receiver temperature, the VIT start of injection p_max, the compression ratio
-//! p_comp. Shapes over load (the slope and curvature of eta_v, the compressor's part-load fall and
+//! p_comp (where the scavenge pressure is measured too; else the reference's ratio stays).
+//! Shapes over load (the slope and curvature of eta_v, the compressor's part-load fall and
 //! its peak's speed, the turbine's best blade speed ratio, the Wiebe law) are left as scaled:
 //! freed on two load points they run to their bounds (tried on the 7S80ME-C9), as the levels
 //! and the shapes trade against each other.
 //! A constant none of whose quantities is measured is not freed.
 
-use super::targets::{AGREEMENT, EXHAUST_AGREEMENT, RACK_AGREEMENT, RACK_AT_MCR};
+use super::targets::{
+    AGREEMENT, COMPRESSOR_AT_MCR, EXHAUST_AGREEMENT, RACK_AGREEMENT, RACK_AT_MCR,
+};
 use crate::config::file::Calibration;
 use crate::config::EngineSpec;
 
@@ -33,6 +36,9 @@ pub struct Free {
     /// Load points with an informing quantity that the constant needs to be freed: a shape
     /// over load needs three (on two it trades against the levels and runs to its bounds).
     pub min_points: usize,
+    /// Quantities that must also be fitted (at some point) for the constant to be freed: what
+    /// its informing quantities cannot tell it from.
+    pub requires: &'static [&'static str],
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -57,6 +63,31 @@ fn vit_mean(s: &EngineSpec) -> f64 {
     s.cylinder.vit_soi.iter().sum::<f64>() / 3.0 / DEG
 }
 
+/// The VIT points a calibration holds so far, deg (the spec's where it holds none): the level
+/// and the tilt each add their change to them.
+fn vit_now(c: &Calibration, s: &EngineSpec) -> [f64; 3] {
+    c.cylinder
+        .vit_soi_deg
+        .unwrap_or(s.cylinder.vit_soi.map(|x| x / DEG))
+}
+
+/// The VIT's tilt over the rack, deg: the last point's start of injection less the first's.
+fn vit_tilt(s: &EngineSpec) -> f64 {
+    (s.cylinder.vit_soi[2] - s.cylinder.vit_soi[0]) / DEG
+}
+
+/// Set the VIT's tilt to `t` deg, each point moved in proportion to its index's distance from
+/// the points' mean index: their mean timing (the level `vit_mean` frees) stays.
+fn set_vit_tilt(c: &mut Calibration, s: &EngineSpec, t: f64) {
+    let (now, idx) = (vit_now(c, s), &s.cylinder.vit_index);
+    let span = (idx[2] - idx[0]).max(1e-6);
+    let mean = idx.iter().sum::<f64>() / 3.0;
+    let shift = t - vit_tilt(s);
+    c.cylinder.vit_soi_deg = Some(std::array::from_fn(|i| {
+        now[i] + shift * (idx[i] - mean) / span
+    }));
+}
+
 /// Every constant the calibration can free, in the order of the calibration file.
 pub const ALL: &[Free] = &[
     Free {
@@ -66,6 +97,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.1),
         bounds: (0.5, 1.8),
         min_points: 1,
+        requires: &[],
         informed_by: &[
             "exhaust_receiver_temperature_K",
             "exhaust_receiver_pressure_bar",
@@ -81,6 +113,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Absolute(0.2),
         bounds: (-3.0, 5.0),
         min_points: 3,
+        requires: &[],
         informed_by: &[AGREEMENT],
     },
     Free {
@@ -90,6 +123,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Absolute(0.5),
         bounds: (-10.0, 10.0),
         min_points: 3,
+        requires: &[],
         informed_by: &[AGREEMENT],
     },
     Free {
@@ -99,6 +133,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.05),
         bounds: (1e-5, 10.0),
         min_points: 1,
+        requires: &[],
         informed_by: &[RACK_AT_MCR],
     },
     Free {
@@ -108,6 +143,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.05),
         bounds: (0.35, 0.70),
         min_points: 1,
+        requires: &[],
         informed_by: &["sfoc_g_kWh"],
     },
     Free {
@@ -117,6 +153,17 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.05),
         bounds: (1.0, 1000.0),
         min_points: 3,
+        requires: &[],
+        informed_by: &[RACK_AGREEMENT],
+    },
+    Free {
+        key: "combustion.eta_i_curvature",
+        get: |s| s.combustion.eta_i_curvature,
+        set: |c, _, v| c.combustion.eta_i_curvature = Some(v),
+        scale: Scale::Absolute(0.1),
+        bounds: (0.0, 2.0),
+        min_points: 3,
+        requires: &[],
         informed_by: &[RACK_AGREEMENT],
     },
     Free {
@@ -126,6 +173,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.1),
         bounds: (5_000.0, 25_000.0),
         min_points: 1,
+        requires: &[],
         informed_by: &["exhaust_receiver_temperature_K", EXHAUST_AGREEMENT],
     },
     Free {
@@ -135,6 +183,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.1),
         bounds: (0.2, 1.2),
         min_points: 1,
+        requires: &[],
         informed_by: &["tc_speed_rpm"],
     },
     Free {
@@ -144,6 +193,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.05),
         bounds: (0.6, 0.92),
         min_points: 1,
+        requires: &[],
         informed_by: &["scavenge_pressure_bar"],
     },
     Free {
@@ -153,6 +203,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.2),
         bounds: (0.0, 4.0),
         min_points: 2,
+        requires: &[],
         informed_by: &["specific_exhaust_gas_change_percent"],
     },
     Free {
@@ -162,7 +213,8 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.05),
         bounds: (0.6, 1.2),
         min_points: 2,
-        informed_by: &["specific_exhaust_gas_change_percent"],
+        requires: &[],
+        informed_by: &["specific_exhaust_gas_change_percent", COMPRESSOR_AT_MCR],
     },
     Free {
         key: "turbine.area_m2",
@@ -171,6 +223,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.1),
         bounds: (1e-3, 1.0),
         min_points: 1,
+        requires: &[],
         informed_by: &["exhaust_receiver_pressure_bar"],
     },
     Free {
@@ -180,6 +233,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.05),
         bounds: (0.6, 0.92),
         min_points: 1,
+        requires: &[],
         informed_by: &["after_turbine_temperature_K"],
     },
     Free {
@@ -189,7 +243,19 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.05),
         bounds: (0.5, 0.85),
         min_points: 2,
+        requires: &[],
         informed_by: &["after_turbine_temperature_change_K"],
+    },
+    Free {
+        key: "friction.rated_fmep_Pa",
+        get: |s| s.friction.rated_fmep,
+        set: |c, _, v| c.friction.rated_fmep_pa = Some(v),
+        scale: Scale::Relative(0.1),
+        // large two-strokes: mechanical efficiency 0.92-0.96 at MCR, fmep about 0.7-1.6 bar
+        bounds: (0.6e5, 1.8e5),
+        min_points: 1,
+        requires: &[],
+        informed_by: &[RACK_AGREEMENT],
     },
     Free {
         key: "cylinder.compression_ratio",
@@ -198,7 +264,34 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.05),
         bounds: (12.0, 26.0),
         min_points: 1,
+        // p_comp is the scavenge pressure times the compression's rise: without a measured
+        // scavenge pressure it tells the ratio from the air no more than their product
+        requires: &["scavenge_pressure_bar"],
         informed_by: &["p_comp_bar"],
+    },
+    Free {
+        key: "cylinder.evo_deg",
+        get: |s| s.cylinder.evo / DEG,
+        set: |c, _, v| c.cylinder.evo_deg = Some(v),
+        scale: Scale::Absolute(2.0),
+        // MC/ME engines open the exhaust valve at about 105-125 deg ATDC: earlier costs
+        // expansion work, later leaves more of the blowdown to the ports (doc/MODEL.md (154))
+        bounds: (105.0, 125.0),
+        min_points: 1,
+        requires: &[],
+        informed_by: &[RACK_AGREEMENT],
+    },
+    Free {
+        key: "cylinder.phi_zd_fuel_exponent",
+        get: |s| s.cylinder.phi_zd_fuel_exponent,
+        set: |c, _, v| c.cylinder.phi_zd_fuel_exponent = Some(v),
+        scale: Scale::Absolute(0.1),
+        // the diffusion burn's duration over the fuel per cycle: its part-load speed is the
+        // bank's part-load efficiency, which the rack agreement measures
+        bounds: (0.0, 1.5),
+        min_points: 3,
+        requires: &[],
+        informed_by: &[RACK_AGREEMENT],
     },
     Free {
         key: "cylinder.woschni_scale",
@@ -209,6 +302,7 @@ pub const ALL: &[Free] = &[
         // fit may go a little under, not to a cylinder without wall heat
         bounds: (0.3, 3.0),
         min_points: 1,
+        requires: &[],
         informed_by: &[RACK_AGREEMENT],
     },
     Free {
@@ -216,11 +310,23 @@ pub const ALL: &[Free] = &[
         get: vit_mean,
         set: |c, s, v| {
             let shift = v - vit_mean(s);
-            c.cylinder.vit_soi_deg = Some(s.cylinder.vit_soi.map(|x| x / DEG + shift));
+            c.cylinder.vit_soi_deg = Some(vit_now(c, s).map(|x| x + shift));
         },
         scale: Scale::Absolute(1.0),
         bounds: (-12.0, 8.0),
         min_points: 1,
+        requires: &[],
+        informed_by: &["p_max_bar"],
+    },
+    Free {
+        key: "cylinder.vit_soi_tilt_deg",
+        get: vit_tilt,
+        set: set_vit_tilt,
+        scale: Scale::Absolute(1.0),
+        // the VIT advances the injection as the rack falls from MCR (MC engines: a few deg)
+        bounds: (-6.0, 6.0),
+        min_points: 3,
+        requires: &[],
         informed_by: &["p_max_bar"],
     },
 ];

@@ -18,7 +18,7 @@ const R_AIR: f64 = 287.05;
 const CLOSED_SETTLE_S: f64 = 60.0;
 
 use super::targets::{
-    against_mcr, agreement_output, point_speed, Served, Target, RACK_AT_MCR, RPM,
+    against_mcr, agreement_output, point_speed, Served, Target, COMPRESSOR_AT_MCR, RACK_AT_MCR, RPM,
 };
 
 /// A settled engine and its outputs averaged over its last revolution: in closed coupling the
@@ -120,7 +120,7 @@ fn runs_of(t: &Target) -> Vec<RunKey> {
     if agreement_output(t.key).is_some() {
         r.push((Some(t.point), Served::MeanValue));
     }
-    if against_mcr(t.key) || t.key == RACK_AT_MCR {
+    if against_mcr(t.key) || t.key == RACK_AT_MCR || t.key == COMPRESSOR_AT_MCR {
         r.push((None, Served::MeanValue));
     }
     r
@@ -140,6 +140,10 @@ fn target_value<'a>(
     }
     Some(match t.key {
         RACK_AT_MCR => run((None, Served::MeanValue)).mean.fuel_index_actual * 100.0,
+        COMPRESSOR_AT_MCR => {
+            let mcr = run((None, Served::MeanValue));
+            mcr.mean.compressor_efficiency / mcr.engine.spec().compressor.eta_max * 100.0
+        }
         "specific_exhaust_gas_change_percent" => {
             (specific_exhaust(here) / specific_exhaust(run((None, Served::MeanValue))) - 1.0)
                 * 100.0

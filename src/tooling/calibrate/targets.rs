@@ -48,6 +48,7 @@ pub const FITTED: &[&str] = &[
     EXHAUST_AGREEMENT,
     RACK_AGREEMENT,
     RACK_AT_MCR,
+    COMPRESSOR_AT_MCR,
 ];
 
 /// The closed coupling's scavenge pressure in % of the mean value engine's at the same point:
@@ -71,6 +72,12 @@ pub const AGREEMENT_TOL: f64 = 1.5;
 /// (fuel index 1.0 is MCR), held tighter than a measurement.
 pub const RACK_AT_MCR: &str = "rack_at_mcr_percent";
 pub const RACK_AT_MCR_TOL: f64 = 0.2;
+
+/// The compressor's efficiency at MCR on the propeller law in % of its map's peak: 100 by the
+/// high-load matching of MAN B&W's standard turbocharging (its project guides' data are for
+/// it). A rule, not a measurement: it stands in for the air at MCR where a sheet gives only
+/// the guide's changes against MCR, which leave the level of the air open.
+pub const COMPRESSOR_AT_MCR: &str = "compressor_efficiency_at_mcr_percent_of_peak";
 
 /// The output each agreement compares.
 pub(super) fn agreement_output(key: &str) -> Option<fn(&Outputs) -> f64> {
@@ -131,6 +138,7 @@ impl Target {
             "after_turbine_temperature_change_K" => GUIDE_TEMPERATURE_TOL_K,
             AGREEMENT | EXHAUST_AGREEMENT | RACK_AGREEMENT => AGREEMENT_TOL,
             RACK_AT_MCR => RACK_AT_MCR_TOL,
+            COMPRESSOR_AT_MCR => FITTED_TOL,
             _ => relative,
         }
     }
@@ -196,6 +204,20 @@ pub fn targets(file: &EngineFile) -> Vec<Target> {
             measured: 100.0,
             fitted: true,
         });
+        let changes = file
+            .measured
+            .iter()
+            .any(|m| m.given().iter().any(|(key, _)| against_mcr(key)));
+        if changes {
+            t.push(Target {
+                point: k,
+                load_percent: 100.0,
+                key: COMPRESSOR_AT_MCR,
+                served: Served::MeanValue,
+                measured: 100.0,
+                fitted: true,
+            });
+        }
     }
     t
 }

@@ -97,6 +97,11 @@ pub fn calibration_toml(c: &Calibration, comment: &str) -> String {
             ("bsr_opt", f(t.bsr_opt)),
         ],
     );
+    section(
+        &mut out,
+        "friction",
+        &[("rated_fmep_Pa", f(c.friction.rated_fmep_pa))],
+    );
     let y = &c.cylinder;
     section(
         &mut out,
