@@ -42,10 +42,10 @@ pub struct CylinderParams {
 
     // --- exhaust valve (one central valve, hydraulically driven from the camshaft) ---
     /// Exhaust valve opening at `valve_timing_speed`, start of lift, rad ATDC. MC engines open
-    /// at about 105-125 deg ATDC; 119.16 deg is set, together with the Wiebe law, the wall heat
-    /// and the VIT points, so that the bank's indicated power matches the mean value engine's
-    /// (whose fuel consumption is the S60MC's) at 50/75/100 % load: a later opening keeps
-    /// more expansion work (calibration, tests/engine_cylinders.rs).
+    /// at about 105-125 deg ATDC, early enough that the blowdown is mostly over when the ports
+    /// open: what is left blows into the ports and comes back before the fresh air (the port
+    /// slug, doc/MODEL.md (154)), so a later opening passes less air for little more work.
+    /// Calibrated (scripts/calibrate), informed by the couplings' rack agreement.
     pub evo: f64,
     /// Exhaust valve closing at `valve_timing_speed`, end of lift, rad ATDC (MC: ~250-270 deg
     /// ATDC).
