@@ -157,16 +157,6 @@ pub const ALL: &[Free] = &[
         informed_by: &[RACK_AGREEMENT],
     },
     Free {
-        key: "combustion.eta_i_curvature",
-        get: |s| s.combustion.eta_i_curvature,
-        set: |c, _, v| c.combustion.eta_i_curvature = Some(v),
-        scale: Scale::Absolute(0.1),
-        bounds: (0.0, 2.0),
-        min_points: 3,
-        requires: &[],
-        informed_by: &[RACK_AGREEMENT],
-    },
-    Free {
         key: "combustion.exhaust_constant_K",
         get: |s| s.combustion.exhaust_constant,
         set: |c, _, v| c.combustion.exhaust_constant_k = Some(v),
@@ -254,7 +244,9 @@ pub const ALL: &[Free] = &[
         // large two-strokes: mechanical efficiency 0.92-0.96 at MCR, fmep about 0.7-1.6 bar
         bounds: (0.6e5, 1.8e5),
         min_points: 1,
-        requires: &[],
+        // what the engine burns for its brake power is the SFOC: without it the friction
+        // trades the fuel away for the couplings' agreement
+        requires: &["sfoc_g_kWh"],
         informed_by: &[RACK_AGREEMENT],
     },
     Free {
