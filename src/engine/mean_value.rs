@@ -230,7 +230,26 @@ impl MeanValue {
 
         // Cylinders (1)-(6), in the direction the cams are set for.
         // (143), (144): the cylinders' fuel and a later burn under the injection faults
-        let mut cyl = mean_cylinder::cylinders(omega, rack * sr.fuel_factor, p_im, t_im, s);
+        // PROTOTYPE: the engine as an orifice between the receivers
+        let p_eff = {
+            let (psi, _) = crate::physics::nozzle::flow_function(
+                p_em / p_im,
+                1.4,
+                crate::physics::turbine::LINEAR_BAND,
+            );
+            let ramp = (omega / (10.0 * PI / 30.0)).clamp(0.0, 1.0);
+            let m_o = 0.063 * p_im * psi / (gas::R_AIR * t_im).sqrt() * ramp;
+            let m_d = mean_cylinder::air_per_cycle(omega, p_im, t_im, s)
+                * omega
+                * (30.0 / PI)
+                * s.fig.cycles_per_rpm;
+            if m_d > 1e-9 {
+                p_im * (m_o / m_d).max(1e-6)
+            } else {
+                p_im
+            }
+        };
+        let mut cyl = mean_cylinder::cylinders(omega, rack * sr.fuel_factor, p_eff, t_im, s);
         faults::late_burn(&mut cyl, t_im, sr.efficiency_factor);
         // Closed cylinder coupling: the crank-angle bank's mean flows and torque replace
         // (1), (5), (6) (engine/cylinders.rs); the exhaust inflow is (mass, sum m T).
