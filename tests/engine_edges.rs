@@ -52,8 +52,14 @@ fn numbers(o: &Outputs) -> Vec<f64> {
 }
 
 /// Temperatures may not fall more than this below the coldest boundary (ambient air or
-/// cooling water): expansion in the turbine cools, but not by that much.
+/// cooling water); the turbine's outlet may fall further by at most an isentropic expansion
+/// from the exhaust receiver's pressure (cool air through the turbine in a run-down).
 const T_MARGIN: f64 = 30.0;
+
+/// (p_b / p_em)^((k - 1) / k) of air, the coldest gas the turbine can expand.
+fn isentropic_ratio(p_b: f64, p_em: f64) -> f64 {
+    (p_b / p_em.max(p_b)).powf(0.4 / 1.4)
+}
 
 /// Panics with the time and the offending output unless `o` is finite and physical.
 fn check(e: &Engine, what: &str) {
@@ -78,7 +84,12 @@ fn check_with(e: &Engine, what: &str, t_margin: f64) {
         ("intercooler outlet", o.intercooler_outlet_temperature),
     ];
     for (name, x) in temps {
-        assert!(x > t_low, "{what}, t = {t}: {name} temperature {x} K");
+        let floor = if name == "turbine outlet" {
+            t_low * isentropic_ratio(p.ambient_pressure, o.exhaust_receiver_pressure)
+        } else {
+            t_low
+        };
+        assert!(x > floor, "{what}, t = {t}: {name} temperature {x} K");
     }
     for (name, x) in [
         ("scavenge", o.scavenge_pressure),
