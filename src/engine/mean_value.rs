@@ -185,6 +185,27 @@ impl MeanValue {
     /// The right-hand side at state `x`: time derivatives and the algebraic values.
     #[inline(always)]
     pub(crate) fn derivatives(&self, env: &Env, x: &State, mode: RackMode) -> (State, Aux) {
+        // PROTOTYPE: the flow through the engine taken semi-implicitly over a sub-step
+        // (implicit Euler on the receivers' pressure difference, the flow linearised in it):
+        // exact in steady state, it damps the fast mode the orifice's slope makes
+        let (d0, a0, [m0, g, c]) = self.derivatives_with(env, x, mode, None);
+        let gh = g * super::grid::SUB_STEP;
+        if !(gh * c > 1e-3) {
+            return (d0, a0);
+        }
+        let m = m0 + gh * (d0.p_im - d0.p_em) / (1.0 + gh * c);
+        let (d, a, _) = self.derivatives_with(env, x, mode, Some(m.max(0.0)));
+        (d, a)
+    }
+
+    #[inline(always)]
+    fn derivatives_with(
+        &self,
+        env: &Env,
+        x: &State,
+        mode: RackMode,
+        air: Option<f64>,
+    ) -> (State, Aux, [f64; 3]) {
         let (s, sr) = (env.spec, env.sr);
         let gd = &s.guards;
         let (p_a, t_a, t_cw) = (sr.inlet.p, sr.inlet.t, sr.t_cw);
@@ -231,14 +252,19 @@ impl MeanValue {
         // Cylinders (1)-(6), in the direction the cams are set for.
         // (143), (144): the cylinders' fuel and a later burn under the injection faults
         // PROTOTYPE: the engine as an orifice between the receivers
-        let p_eff = {
+        let ramp = (omega / (10.0 * PI / 30.0)).clamp(0.0, 1.0);
+        let orifice = |pe: f64| {
             let (psi, _) = crate::physics::nozzle::flow_function(
-                p_em / p_im,
+                pe / p_im,
                 1.4,
                 crate::physics::turbine::LINEAR_BAND,
             );
-            let ramp = (omega / (10.0 * PI / 30.0)).clamp(0.0, 1.0);
-            let m_o = 0.063 * p_im * psi / (gas::R_AIR * t_im).sqrt() * ramp;
+            0.063 * p_im * psi / (gas::R_AIR * t_im).sqrt() * ramp
+        };
+        let m0 = orifice(p_em);
+        let g = ((m0 - orifice(p_em + 50.0)) / 50.0).max(0.0);
+        let p_eff = {
+            let m_o = air.unwrap_or(m0);
             let m_d = mean_cylinder::air_per_cycle(omega, p_im, t_im, s)
                 * omega
                 * (30.0 / PI)
@@ -357,6 +383,13 @@ impl MeanValue {
             _ => 0.0,
         };
 
+        let c = air_im.k * air_im.r * t_im * s.fig.inv_scavenge_volume
+            + exh.k * exh.r * cyl.exhaust_temperature * s.fig.inv_exhaust_volume;
+        let implicit = if exh_in.is_some() {
+            [m0, 0.0, 0.0]
+        } else {
+            [m0, g, c]
+        };
         let d = State {
             omega: d_omega,
             theta: if shaft_held { 0.0 } else { omega_signed },
@@ -386,7 +419,7 @@ impl MeanValue {
             cams,
             t_cooler,
         };
-        (d, aux)
+        (d, aux, implicit)
     }
 
     /// The starting air at shaft speed `omega` and scavenge pressure `p_im` (nothing while
