@@ -190,7 +190,7 @@ impl MeanValue {
         // exact in steady state, it damps the fast mode the orifice's slope makes
         let (d0, a0, [m0, g, c]) = self.derivatives_with(env, x, mode, None);
         let gh = g * super::grid::SUB_STEP;
-        if !(gh * c > 1e-3) {
+        if (gh * c).is_nan() || gh * c <= 1e-3 {
             return (d0, a0);
         }
         let m = m0 + gh * (d0.p_im - d0.p_em) / (1.0 + gh * c);
