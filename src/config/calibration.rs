@@ -30,6 +30,8 @@ pub struct CalDelivery {
     pub eta_v: Option<f64>,
     pub eta_v_slope: Option<f64>,
     pub eta_v_curve: Option<f64>,
+    pub scavenge_area_m2: Option<f64>,
+    pub scavenge_area_slope: Option<f64>,
     pub scavenging: Option<f64>,
 }
 

@@ -409,6 +409,8 @@ fn scaled(r: &EngineSpec, rf: &EngineFile, f: &EngineFile) -> EngineSpec {
         None => m.speed_ref / d,
     };
     s.turbine.area *= r_p;
+    // (155) the engine's flow area: its cylinders' ports and valves, at a similar piston speed
+    s.delivery.scavenge_area *= r_n * r_bore * r_bore;
     s.turbine.rated_exhaust_flow *= r_p;
     s.rotor.drag_power *= r_p;
     s.cooler.design_flow *= r_p;
@@ -472,9 +474,11 @@ impl Calibration {
             probe.combustion.fuel_per_cycle_ref,
         )?;
         positive("turbine.area_m2", probe.turbine.area)?;
+        positive("delivery.scavenge_area_m2", probe.delivery.scavenge_area)?;
         let all = [
             probe.delivery.eta_v_slope,
             probe.delivery.eta_v_curve,
+            probe.delivery.scavenge_area_slope,
             probe.combustion.eta_i_peak,
             probe.combustion.eta_i_peak_speed,
             probe.combustion.eta_i_curvature,
@@ -519,6 +523,8 @@ impl Calibration {
         set(&mut s.delivery.eta_v, d.eta_v);
         set(&mut s.delivery.eta_v_slope, d.eta_v_slope);
         set(&mut s.delivery.eta_v_curve, d.eta_v_curve);
+        set(&mut s.delivery.scavenge_area, d.scavenge_area_m2);
+        set(&mut s.delivery.scavenge_area_slope, d.scavenge_area_slope);
         set(&mut s.delivery.scavenging, d.scavenging);
         let c = &self.combustion;
         let sc = &mut s.combustion;

@@ -79,6 +79,13 @@ pub struct Delivery {
     pub eta_v_slope: f64,
     /// Curvature of eta_v in x (see `eta_v`).
     pub eta_v_curve: f64,
+    /// Effective flow area of the engine between the receivers, m^2, doc/MODEL.md (155): the
+    /// ports and the exhaust valve of all cylinders as one orifice over the cycle. Calibrated
+    /// to the air the crank-angle cylinders pass (the couplings' scavenge agreement).
+    pub scavenge_area: f64,
+    /// Change of that area over x = 1 - n / n_MCR, (155): the cycle-averaged orifice is not
+    /// the same at every speed (the gas's inertia and the pressure pulses in the ports).
+    pub scavenge_area_slope: f64,
     /// Scavenging coefficient phi_s of (3): air through the ports / air kept for combustion.
     /// 1.55 (trapping efficiency ~0.65, typical of uniflow scavenging) gives alpha ~2.2 at MCR.
     pub scavenging: f64,
@@ -407,6 +414,8 @@ impl Default for EngineSpec {
                 eta_v: CAL,
                 eta_v_slope: CAL,
                 eta_v_curve: CAL,
+                scavenge_area: CAL,
+                scavenge_area_slope: CAL,
                 scavenging: CAL,
             },
             combustion: Combustion {

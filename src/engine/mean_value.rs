@@ -14,6 +14,11 @@ use crate::physics::bounds::clamp;
 use crate::physics::mean_cylinder;
 use crate::physics::thermal::HeatInputs;
 use crate::physics::{blower, compressor, faults, friction, gas, governor, intercooler};
+
+/// The span over which (156) takes the flow through the engine implicitly, s: three
+/// sub-steps, so that with the compressor's own slope the receivers' fastest mode stays well
+/// inside the integrator's region at the slowest speeds.
+const IMPLICIT_SPAN: f64 = 3.0 * super::grid::SUB_STEP;
 use crate::physics::{propeller, receiver, shaft, starting_air, turbine, turbocharger};
 use crate::snapshot::{Slots, Snapshot};
 use std::f64::consts::PI;
@@ -185,16 +190,16 @@ impl MeanValue {
     /// The right-hand side at state `x`: time derivatives and the algebraic values.
     #[inline(always)]
     pub(crate) fn derivatives(&self, env: &Env, x: &State, mode: RackMode) -> (State, Aux) {
-        // PROTOTYPE: the flow through the engine taken semi-implicitly over a sub-step
-        // (implicit Euler on the receivers' pressure difference, the flow linearised in it):
-        // exact in steady state, it damps the fast mode the orifice's slope makes
-        let (d0, a0, [m0, g, c]) = self.derivatives_with(env, x, mode, None);
-        let gh = g * super::grid::SUB_STEP;
-        if (gh * c).is_nan() || gh * c <= 1e-3 {
+        // (156): the flow through the engine taken implicitly over IMPLICIT_SPAN, linearised
+        // in the receivers' pressure difference (exact in steady state); the orifice's slope
+        // would else make both receivers stiffer than the sub-step
+        let (d0, a0, [m0, g, c]) = self.derivatives_with(env, x, mode, 1.0);
+        let gh = g * IMPLICIT_SPAN;
+        if gh * c <= 1e-6 || m0 <= 0.0 || !(gh * c).is_finite() {
             return (d0, a0);
         }
         let m = m0 + gh * (d0.p_im - d0.p_em) / (1.0 + gh * c);
-        let (d, a, _) = self.derivatives_with(env, x, mode, Some(m.max(0.0)));
+        let (d, a, _) = self.derivatives_with(env, x, mode, (m / m0).max(0.0));
         (d, a)
     }
 
@@ -204,7 +209,7 @@ impl MeanValue {
         env: &Env,
         x: &State,
         mode: RackMode,
-        air: Option<f64>,
+        air_factor: f64,
     ) -> (State, Aux, [f64; 3]) {
         let (s, sr) = (env.spec, env.sr);
         let gd = &s.guards;
@@ -251,31 +256,13 @@ impl MeanValue {
 
         // Cylinders (1)-(6), in the direction the cams are set for.
         // (143), (144): the cylinders' fuel and a later burn under the injection faults
-        // PROTOTYPE: the engine as an orifice between the receivers
-        let ramp = (omega / (10.0 * PI / 30.0)).clamp(0.0, 1.0);
-        let orifice = |pe: f64| {
-            let (psi, _) = crate::physics::nozzle::flow_function(
-                pe / p_im,
-                1.4,
-                crate::physics::turbine::LINEAR_BAND,
-            );
-            0.063 * p_im * psi / (gas::R_AIR * t_im).sqrt() * ramp
-        };
-        let m0 = orifice(p_em);
-        let g = ((m0 - orifice(p_em + 50.0)) / 50.0).max(0.0);
-        let p_eff = {
-            let m_o = air.unwrap_or(m0);
-            let m_d = mean_cylinder::air_per_cycle(omega, p_im, t_im, s)
-                * omega
-                * (30.0 / PI)
-                * s.fig.cycles_per_rpm;
-            if m_d > 1e-9 {
-                p_im * (m_o / m_d).max(1e-6)
-            } else {
-                p_im
-            }
-        };
-        let mut cyl = mean_cylinder::cylinders(omega, rack * sr.fuel_factor, p_eff, t_im, s);
+        // (155): the air the engine passes between its receivers, and its slope in the
+        // pressure difference for (156); `air_factor` is (156)'s implicit share of it
+        let air_at = |pe: f64| mean_cylinder::scavenge_air(omega, p_im, t_im, pe, s);
+        let air0 = air_at(p_em);
+        let per_flow = omega * (30.0 / PI) * s.fig.cycles_per_rpm;
+        let (m0, g) = (air0 * per_flow, (air0 - air_at(p_em + 50.0)) * per_flow / 50.0);
+        let mut cyl = mean_cylinder::cylinders(omega, rack * sr.fuel_factor, air0 * air_factor, t_im, s);
         faults::late_burn(&mut cyl, t_im, sr.efficiency_factor);
         // Closed cylinder coupling: the crank-angle bank's mean flows and torque replace
         // (1), (5), (6) (engine/cylinders.rs); the exhaust inflow is (mass, sum m T).

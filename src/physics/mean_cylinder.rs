@@ -4,6 +4,11 @@
 use crate::config::Prepared;
 use crate::physics::bounds::clamp;
 use crate::physics::gas::R_AIR;
+use crate::physics::nozzle::flow_function;
+use crate::physics::turbine::LINEAR_BAND;
+
+/// Isentropic exponent of the scavenge air through the engine's orifice (155).
+const AIR_K: f64 = 1.4;
 use std::f64::consts::PI;
 
 /// Mean cylinder quantities at one state.
@@ -42,6 +47,23 @@ pub fn air_per_cycle(omega: f64, p_im: f64, t_im: f64, s: &Prepared) -> f64 {
     eta_v(omega, s) * p_im * (s.fig.swept_volume / R_AIR) / t_im
 }
 
+/// Below this share of the rated speed the air per cycle (155) is held at its value there:
+/// the flow through the engine falls to zero with the speed (none through a stopped engine).
+pub const SCAVENGE_RAMP: f64 = 0.1;
+
+/// Air through the engine per cylinder and cycle, kg, doc/MODEL.md (155): its ports and
+/// valves as one orifice of area `scavenge_area` between the scavenge receiver (`p_im`,
+/// `t_im`) and the exhaust receiver (`p_em`), the flow shared over the cycles.
+#[inline]
+pub fn scavenge_air(omega: f64, p_im: f64, t_im: f64, p_em: f64, s: &Prepared) -> f64 {
+    let (psi, _) = flow_function(p_em / p_im, AIR_K, LINEAR_BAND);
+    let x = 1.0 - omega.max(0.0) * s.fig.inv_rated_speed;
+    let area = s.delivery.scavenge_area * (1.0 + s.delivery.scavenge_area_slope * x).max(0.1);
+    let flow = area * p_im * psi / (R_AIR * t_im).sqrt();
+    let rpm = omega.max(SCAVENGE_RAMP * s.rated.speed) * (30.0 / PI);
+    flow / (rpm * s.fig.cycles_per_rpm)
+}
+
 /// Combustion share 0..1 by speed: no ignition below `ignition_speed`.
 #[inline]
 pub fn ignition(omega: f64, s: &Prepared) -> f64 {
@@ -56,15 +78,16 @@ pub fn eta_i_speed(n: f64, s: &Prepared) -> f64 {
     (f.eta_i_a1 + f.eta_i_a2 * n + f.eta_i_a3 * n * n).max(0.05)
 }
 
-/// The cylinders at speed `omega` (rad/s), rack `rack`, scavenge state `p_im`, `t_im`.
+/// The cylinders at speed `omega` (rad/s), rack `rack`, with `air_cyc` kg of air per cylinder
+/// and cycle at the scavenge temperature `t_im`.
 #[inline]
-pub fn cylinders(omega: f64, rack: f64, p_im: f64, t_im: f64, s: &Prepared) -> CylinderPoint {
+pub fn cylinders(omega: f64, rack: f64, air_cyc: f64, t_im: f64, s: &Prepared) -> CylinderPoint {
     let (c, l0) = (&s.combustion, s.cylinder.stoich_air_fuel);
     let omega = omega.max(0.0);
     let n = omega * (30.0 / PI);
     // Cycles per second of all cylinders: N_cyl n / (60 Nst).
     let cycles = n * s.fig.cycles_per_rpm;
-    let air_cyc = air_per_cycle(omega, p_im, t_im, s);
+    let air_cyc = air_cyc.max(1e-9);
     let fuel_cyc = rack.max(0.0) * c.fuel_per_cycle_ref * ignition(omega, s);
     // 1/alpha of (3), defined with no fuel.
     let inv_alpha = fuel_cyc * l0 * s.delivery.scavenging / air_cyc;
@@ -96,7 +119,8 @@ mod tests {
     use super::*;
 
     fn cylinders(omega: f64, rack: f64, p_im: f64, t_im: f64) -> CylinderPoint {
-        super::cylinders(omega, rack, p_im, t_im, &Prepared::default())
+        let s = Prepared::default();
+        super::cylinders(omega, rack, air_per_cycle(omega, p_im, t_im, &s), t_im, &s)
     }
 
     fn mcr_speed() -> f64 {

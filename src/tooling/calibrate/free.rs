@@ -1,12 +1,12 @@
 //! The constants the calibration frees, each with the measured quantities that inform it. The
 //! subset is chosen so that every freed constant has a quantity of its own that it moves most:
-//! the volumetric coefficient the air (through the exhaust temperature and the receiver
+//! the engine's flow area the air (through the exhaust temperature and the receiver
 //! pressures), the compressor's head the rotor speed at a pressure ratio, the compressor's
 //! efficiency the scavenge pressure, the turbine's area the exhaust receiver pressure, its
 //! efficiency the temperature after it, the indicated efficiency the SFOC, the exhaust
 //! constant the receiver temperature, the VIT start of injection p_max, the compression ratio
 //! p_comp (where the scavenge pressure is measured too; else the reference's ratio stays).
-//! Shapes over load (the slope and curvature of eta_v, the compressor's part-load fall and
+//! Shapes over load (the compressor's part-load fall and
 //! its peak's speed, the turbine's best blade speed ratio, the Wiebe law) are left as scaled:
 //! freed on two load points they run to their bounds (tried on the 7S80ME-C9), as the levels
 //! and the shapes trade against each other.
@@ -91,11 +91,11 @@ fn set_vit_tilt(c: &mut Calibration, s: &EngineSpec, t: f64) {
 /// Every constant the calibration can free, in the order of the calibration file.
 pub const ALL: &[Free] = &[
     Free {
-        key: "delivery.eta_v",
-        get: |s| s.delivery.eta_v,
-        set: |c, _, v| c.delivery.eta_v = Some(v),
+        key: "delivery.scavenge_area_m2",
+        get: |s| s.delivery.scavenge_area,
+        set: |c, _, v| c.delivery.scavenge_area_m2 = Some(v),
         scale: Scale::Relative(0.1),
-        bounds: (0.5, 1.8),
+        bounds: (1e-3, 10.0),
         min_points: 1,
         requires: &[],
         informed_by: &[
@@ -107,21 +107,11 @@ pub const ALL: &[Free] = &[
         ],
     },
     Free {
-        key: "delivery.eta_v_slope",
-        get: |s| s.delivery.eta_v_slope,
-        set: |c, _, v| c.delivery.eta_v_slope = Some(v),
+        key: "delivery.scavenge_area_slope",
+        get: |s| s.delivery.scavenge_area_slope,
+        set: |c, _, v| c.delivery.scavenge_area_slope = Some(v),
         scale: Scale::Absolute(0.2),
-        bounds: (-3.0, 5.0),
-        min_points: 3,
-        requires: &[],
-        informed_by: &[AGREEMENT],
-    },
-    Free {
-        key: "delivery.eta_v_curve",
-        get: |s| s.delivery.eta_v_curve,
-        set: |c, _, v| c.delivery.eta_v_curve = Some(v),
-        scale: Scale::Absolute(0.5),
-        bounds: (-10.0, 10.0),
+        bounds: (-3.0, 3.0),
         min_points: 3,
         requires: &[],
         informed_by: &[AGREEMENT],

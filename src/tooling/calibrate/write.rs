@@ -56,6 +56,8 @@ pub fn calibration_toml(c: &Calibration, comment: &str) -> String {
             ("eta_v", f(d.eta_v)),
             ("eta_v_slope", f(d.eta_v_slope)),
             ("eta_v_curve", f(d.eta_v_curve)),
+            ("scavenge_area_m2", f(d.scavenge_area_m2)),
+            ("scavenge_area_slope", f(d.scavenge_area_slope)),
             ("scavenging", f(d.scavenging)),
         ],
     );
