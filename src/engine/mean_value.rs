@@ -261,8 +261,12 @@ impl MeanValue {
         let air_at = |pe: f64| mean_cylinder::scavenge_air(omega, p_im, t_im, pe, s);
         let air0 = air_at(p_em);
         let per_flow = omega * (30.0 / PI) * s.fig.cycles_per_rpm;
-        let (m0, g) = (air0 * per_flow, (air0 - air_at(p_em + 50.0)) * per_flow / 50.0);
-        let mut cyl = mean_cylinder::cylinders(omega, rack * sr.fuel_factor, air0 * air_factor, t_im, s);
+        let (m0, g) = (
+            air0 * per_flow,
+            (air0 - air_at(p_em + 50.0)) * per_flow / 50.0,
+        );
+        let mut cyl =
+            mean_cylinder::cylinders(omega, rack * sr.fuel_factor, air0 * air_factor, t_im, s);
         faults::late_burn(&mut cyl, t_im, sr.efficiency_factor);
         // Closed cylinder coupling: the crank-angle bank's mean flows and torque replace
         // (1), (5), (6) (engine/cylinders.rs); the exhaust inflow is (mass, sum m T).
