@@ -142,6 +142,11 @@ pub fn calibrate(
     let frees: Vec<&'static Free> = ALL
         .iter()
         .filter(|f| informing_points(f, &fitting) >= f.min_points)
+        .filter(|f| {
+            f.requires
+                .iter()
+                .all(|q| fitting.iter().any(|t| t.key == *q))
+        })
         .collect();
     // The freed constants start at their scaled values, not at a calibration's (which may
     // have seen the held-out point): the fit owes nothing to an earlier one.

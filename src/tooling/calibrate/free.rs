@@ -5,7 +5,7 @@
 //! efficiency the scavenge pressure, the turbine's area the exhaust receiver pressure, its
 //! efficiency the temperature after it, the indicated efficiency the SFOC, the exhaust
 //! constant the receiver temperature, the VIT start of injection p_max, the compression ratio
-//! p_comp. Shapes over load (the slope and curvature of eta_v, the compressor's part-load fall and
+//! p_comp (where the scavenge pressure is measured too; else the reference's ratio stays). Shapes over load (the slope and curvature of eta_v, the compressor's part-load fall and
 //! its peak's speed, the turbine's best blade speed ratio, the Wiebe law) are left as scaled:
 //! freed on two load points they run to their bounds (tried on the 7S80ME-C9), as the levels
 //! and the shapes trade against each other.
@@ -33,6 +33,9 @@ pub struct Free {
     /// Load points with an informing quantity that the constant needs to be freed: a shape
     /// over load needs three (on two it trades against the levels and runs to its bounds).
     pub min_points: usize,
+    /// Quantities that must also be fitted (at some point) for the constant to be freed: what
+    /// its informing quantities cannot tell it from.
+    pub requires: &'static [&'static str],
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -66,6 +69,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.1),
         bounds: (0.5, 1.8),
         min_points: 1,
+        requires: &[],
         informed_by: &[
             "exhaust_receiver_temperature_K",
             "exhaust_receiver_pressure_bar",
@@ -81,6 +85,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Absolute(0.2),
         bounds: (-3.0, 5.0),
         min_points: 3,
+        requires: &[],
         informed_by: &[AGREEMENT],
     },
     Free {
@@ -90,6 +95,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Absolute(0.5),
         bounds: (-10.0, 10.0),
         min_points: 3,
+        requires: &[],
         informed_by: &[AGREEMENT],
     },
     Free {
@@ -99,6 +105,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.05),
         bounds: (1e-5, 10.0),
         min_points: 1,
+        requires: &[],
         informed_by: &[RACK_AT_MCR],
     },
     Free {
@@ -108,6 +115,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.05),
         bounds: (0.35, 0.70),
         min_points: 1,
+        requires: &[],
         informed_by: &["sfoc_g_kWh"],
     },
     Free {
@@ -117,6 +125,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.05),
         bounds: (1.0, 1000.0),
         min_points: 3,
+        requires: &[],
         informed_by: &[RACK_AGREEMENT],
     },
     Free {
@@ -126,6 +135,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.1),
         bounds: (5_000.0, 25_000.0),
         min_points: 1,
+        requires: &[],
         informed_by: &["exhaust_receiver_temperature_K", EXHAUST_AGREEMENT],
     },
     Free {
@@ -135,6 +145,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.1),
         bounds: (0.2, 1.2),
         min_points: 1,
+        requires: &[],
         informed_by: &["tc_speed_rpm"],
     },
     Free {
@@ -144,6 +155,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.05),
         bounds: (0.6, 0.92),
         min_points: 1,
+        requires: &[],
         informed_by: &["scavenge_pressure_bar"],
     },
     Free {
@@ -153,6 +165,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.2),
         bounds: (0.0, 4.0),
         min_points: 2,
+        requires: &[],
         informed_by: &["specific_exhaust_gas_change_percent"],
     },
     Free {
@@ -162,6 +175,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.05),
         bounds: (0.6, 1.2),
         min_points: 2,
+        requires: &[],
         informed_by: &["specific_exhaust_gas_change_percent"],
     },
     Free {
@@ -171,6 +185,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.1),
         bounds: (1e-3, 1.0),
         min_points: 1,
+        requires: &[],
         informed_by: &["exhaust_receiver_pressure_bar"],
     },
     Free {
@@ -180,6 +195,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.05),
         bounds: (0.6, 0.92),
         min_points: 1,
+        requires: &[],
         informed_by: &["after_turbine_temperature_K"],
     },
     Free {
@@ -189,6 +205,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.05),
         bounds: (0.5, 0.85),
         min_points: 2,
+        requires: &[],
         informed_by: &["after_turbine_temperature_change_K"],
     },
     Free {
@@ -198,6 +215,9 @@ pub const ALL: &[Free] = &[
         scale: Scale::Relative(0.05),
         bounds: (12.0, 26.0),
         min_points: 1,
+        // p_comp is the scavenge pressure times the compression's rise: without a measured
+        // scavenge pressure it tells the ratio from the air no more than their product
+        requires: &["scavenge_pressure_bar"],
         informed_by: &["p_comp_bar"],
     },
     Free {
@@ -209,6 +229,7 @@ pub const ALL: &[Free] = &[
         // fit may go a little under, not to a cylinder without wall heat
         bounds: (0.3, 3.0),
         min_points: 1,
+        requires: &[],
         informed_by: &[RACK_AGREEMENT],
     },
     Free {
@@ -221,6 +242,7 @@ pub const ALL: &[Free] = &[
         scale: Scale::Absolute(1.0),
         bounds: (-12.0, 8.0),
         min_points: 1,
+        requires: &[],
         informed_by: &["p_max_bar"],
     },
 ];
