@@ -32,6 +32,7 @@ pub struct CalDelivery {
     pub eta_v_curve: Option<f64>,
     pub scavenge_area_m2: Option<f64>,
     pub scavenge_area_slope: Option<f64>,
+    pub scavenge_area_curve: Option<f64>,
     pub scavenging: Option<f64>,
 }
 

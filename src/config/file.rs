@@ -479,6 +479,7 @@ impl Calibration {
             probe.delivery.eta_v_slope,
             probe.delivery.eta_v_curve,
             probe.delivery.scavenge_area_slope,
+            probe.delivery.scavenge_area_curve,
             probe.combustion.eta_i_peak,
             probe.combustion.eta_i_peak_speed,
             probe.combustion.eta_i_curvature,
@@ -525,6 +526,7 @@ impl Calibration {
         set(&mut s.delivery.eta_v_curve, d.eta_v_curve);
         set(&mut s.delivery.scavenge_area, d.scavenge_area_m2);
         set(&mut s.delivery.scavenge_area_slope, d.scavenge_area_slope);
+        set(&mut s.delivery.scavenge_area_curve, d.scavenge_area_curve);
         set(&mut s.delivery.scavenging, d.scavenging);
         let c = &self.combustion;
         let sc = &mut s.combustion;

@@ -86,6 +86,8 @@ pub struct Delivery {
     /// Change of that area over x = 1 - n / n_MCR, (155): the cycle-averaged orifice is not
     /// the same at every speed (the gas's inertia and the pressure pulses in the ports).
     pub scavenge_area_slope: f64,
+    /// Curvature of that change in x, (155).
+    pub scavenge_area_curve: f64,
     /// Scavenging coefficient phi_s of (3): air through the ports / air kept for combustion.
     /// 1.55 (trapping efficiency ~0.65, typical of uniflow scavenging) gives alpha ~2.2 at MCR.
     pub scavenging: f64,
@@ -416,6 +418,7 @@ impl Default for EngineSpec {
                 eta_v_curve: CAL,
                 scavenge_area: CAL,
                 scavenge_area_slope: CAL,
+                scavenge_area_curve: CAL,
                 scavenging: CAL,
             },
             combustion: Combustion {

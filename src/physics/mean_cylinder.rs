@@ -58,7 +58,8 @@ pub const SCAVENGE_RAMP: f64 = 0.1;
 pub fn scavenge_air(omega: f64, p_im: f64, t_im: f64, p_em: f64, s: &Prepared) -> f64 {
     let (psi, _) = flow_function(p_em / p_im, AIR_K, LINEAR_BAND);
     let x = 1.0 - omega.max(0.0) * s.fig.inv_rated_speed;
-    let area = s.delivery.scavenge_area * (1.0 + s.delivery.scavenge_area_slope * x).max(0.1);
+    let d = &s.delivery;
+    let area = d.scavenge_area * (1.0 + (d.scavenge_area_slope + d.scavenge_area_curve * x) * x).max(0.1);
     let flow = area * p_im * psi / (R_AIR * t_im).sqrt();
     let rpm = omega.max(SCAVENGE_RAMP * s.rated.speed) * (30.0 / PI);
     flow / (rpm * s.fig.cycles_per_rpm)

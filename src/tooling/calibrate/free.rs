@@ -117,6 +117,16 @@ pub const ALL: &[Free] = &[
         informed_by: &[AGREEMENT],
     },
     Free {
+        key: "delivery.scavenge_area_curve",
+        get: |s| s.delivery.scavenge_area_curve,
+        set: |c, _, v| c.delivery.scavenge_area_curve = Some(v),
+        scale: Scale::Absolute(0.5),
+        bounds: (-10.0, 10.0),
+        min_points: 3,
+        requires: &[],
+        informed_by: &[AGREEMENT],
+    },
+    Free {
         key: "combustion.fuel_per_cycle_ref_kg",
         get: |s| s.combustion.fuel_per_cycle_ref,
         set: |c, _, v| c.combustion.fuel_per_cycle_ref_kg = Some(v),

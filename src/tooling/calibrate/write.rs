@@ -58,6 +58,7 @@ pub fn calibration_toml(c: &Calibration, comment: &str) -> String {
             ("eta_v_curve", f(d.eta_v_curve)),
             ("scavenge_area_m2", f(d.scavenge_area_m2)),
             ("scavenge_area_slope", f(d.scavenge_area_slope)),
+            ("scavenge_area_curve", f(d.scavenge_area_curve)),
             ("scavenging", f(d.scavenging)),
         ],
     );
