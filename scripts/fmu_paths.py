@@ -17,6 +17,11 @@ def engine_fmu(engine_file):
     """The FMU `scripts/build-fmu --engine engines/X.toml` writes: target/fmu/X.fmu."""
     return ROOT / "target" / "fmu" / f"{Path(engine_file).stem}.fmu"
 
+
+def engine_fmu3(engine_file):
+    """Its FMI 3.0 FMU, `scripts/build-fmu --fmi3 --engine engines/X.toml`: target/fmu/fmi3/X.fmu."""
+    return ROOT / "target" / "fmu" / "fmi3" / f"{Path(engine_file).stem}.fmu"
+
 RPM = 3.141592653589793 / 30.0  # rad/s per rpm
 
 

@@ -1,0 +1,76 @@
+"""Every shipped engine's FMI 3.0 FMU (scripts/build-fmu --fmi3 --all-engines) as fmpy sees it:
+valid, its own identifier, token and cylinder arrays, and MCR on the propeller law as its data
+sheet says with its own surrogate's weights, the cylinder pressure array firing."""
+import math
+import tomllib
+import zipfile
+
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi3 import FMU3Slave
+from fmpy.validation import validate_fmu
+
+from fmu_paths import RPM, engine_files, engine_fmu, engine_fmu3
+
+SURROGATE = 1  # cylinderModelCode = surrogate
+
+
+@pytest.fixture(scope="module", params=engine_files(), ids=lambda p: p.stem)
+def engine3(request):
+    path = engine_fmu3(request.param)
+    if not path.exists():
+        pytest.fail(f"{path} is missing: scripts/build-fmu --fmi3 --all-engines builds it")
+    with open(request.param, "rb") as f:
+        sheet = tomllib.load(f)["engine"]
+    return str(path), sheet, extract(str(path)), request.param
+
+
+def test_valid_with_its_own_identifier_token_and_arrays(engine3):
+    fmu, sheet, _, sheet_path = engine3
+    assert validate_fmu(fmu) == []
+    md = read_model_description(fmu)
+    assert md.fmiVersion == "3.0"
+    md2 = read_model_description(str(engine_fmu(sheet_path)))
+    # the same engine as its FMI 2.0 FMU, told apart by the token
+    assert md.coSimulation.modelIdentifier == md2.coSimulation.modelIdentifier
+    assert md.instantiationToken != md2.guid
+    n = sheet["cylinders"]
+    array = next(v for v in md.modelVariables if v.name == "cylinderPressure")
+    assert [d.start for d in array.dimensions] == [n]
+    with zipfile.ZipFile(fmu) as z:
+        names = set(z.namelist())
+    assert f"binaries/x86_64-linux/{md.coSimulation.modelIdentifier}.so" in names
+    assert {"resources/pressure.mdnn", "resources/pressure.trained-for.toml"} <= names
+
+
+def test_mcr_with_its_surrogate_within_1_percent_of_the_data_sheet(engine3):
+    fmu, sheet, unzipdir, _ = engine3
+    md = read_model_description(fmu)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    s = FMU3Slave(guid=md.instantiationToken, unzipDirectory=unzipdir,
+                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName="engine")
+    s.instantiate()
+    s.enterInitializationMode(startTime=0.0)
+    s.setInt32([vr["cylinderModelCode"]], [SURROGATE])
+    s.exitInitializationMode()
+    h = 0.05
+    for k in range(round(30.0 / h)):
+        s.doStep(k * h, h)
+    t = 30.0
+    speed, power, p_scav = s.getFloat64([vr["shaftSpeed"], vr["brakePower"],
+                                         vr["scavengePressure"]])
+    n = sheet["cylinders"]
+    h = 2e-3
+    peak = [0.0] * n
+    for k in range(round(2 * math.pi / speed / h)):  # one revolution
+        s.doStep(t + k * h, h)
+        p = s.getFloat64([vr["cylinderPressure"]], nValues=n)
+        peak = [max(a, b) for a, b in zip(peak, p)]
+    print(f"\n{sheet['designation']} (FMI 3.0, surrogate): {speed / RPM:.2f} rpm, "
+          f"{power / 1e3:.0f} kW, peaks {min(peak) / 1e5:.1f}-{max(peak) / 1e5:.1f} bar")
+    assert abs(speed / RPM / sheet["mcr_speed_rpm"] - 1) < 0.01
+    assert abs(power / 1e3 / sheet["mcr_power_kW"] - 1) < 0.01
+    # every cylinder fires in the revolution
+    assert min(peak) > 5 * p_scav
+    s.terminate()
+    s.freeInstance()
