@@ -9,23 +9,20 @@ import tomllib
 import zipfile
 
 import pytest
-from fmpy import calloc, extract, free, read_model_description
+from fmpy import calloc, free, read_model_description
 from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
                        fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, printLogMessage)
 from fmpy.logging import addLoggerProxy
 from fmpy.validation import validate_fmu
 
+from engine_case import engine_case
 from fmu_paths import RPM, engine_files, engine_fmu
 
 
 @pytest.fixture(scope="module", params=engine_files(), ids=lambda p: p.stem)
 def engine(request):
-    path = engine_fmu(request.param)
-    if not path.exists():
-        pytest.fail(f"{path} is missing: scripts/build-fmu --engine {request.param} builds it")
-    with open(request.param, "rb") as f:
-        sheet = tomllib.load(f)["engine"]
-    return str(path), sheet, extract(str(path))
+    return engine_case(request.param, engine_fmu(request.param),
+                       f"scripts/build-fmu --engine {request.param}")
 
 
 def _slave(engine, name="engine", start=None, integers=None):

@@ -2,14 +2,14 @@
 valid, its own identifier, token and cylinder arrays, and MCR on the propeller law as its data
 sheet says with its own surrogate's weights, the cylinder pressure array firing."""
 import math
-import tomllib
 import zipfile
 
 import pytest
-from fmpy import extract, read_model_description
+from fmpy import read_model_description
 from fmpy.fmi3 import FMU3Slave
 from fmpy.validation import validate_fmu
 
+from engine_case import engine_case
 from fmu_paths import RPM, engine_files, engine_fmu, engine_fmu3
 
 SURROGATE = 1  # cylinderModelCode = surrogate
@@ -17,12 +17,9 @@ SURROGATE = 1  # cylinderModelCode = surrogate
 
 @pytest.fixture(scope="module", params=engine_files(), ids=lambda p: p.stem)
 def engine3(request):
-    path = engine_fmu3(request.param)
-    if not path.exists():
-        pytest.fail(f"{path} is missing: scripts/build-fmu --fmi3 --all-engines builds it")
-    with open(request.param, "rb") as f:
-        sheet = tomllib.load(f)["engine"]
-    return str(path), sheet, extract(str(path)), request.param
+    case = engine_case(request.param, engine_fmu3(request.param),
+                       "scripts/build-fmu --fmi3 --all-engines")
+    return (*case, request.param)
 
 
 def test_valid_with_its_own_identifier_token_and_arrays(engine3):
