@@ -19,8 +19,10 @@ def engine_fmu(engine_file):
 
 
 def engine_fmu3(engine_file):
-    """Its FMI 3.0 FMU, `scripts/build-fmu --fmi3 --engine engines/X.toml`: target/fmu/fmi3/X.fmu."""
+    """Its FMI 3.0 FMU, `scripts/build-fmu --fmi3 --engine engines/X.toml`:
+    target/fmu/fmi3/X.fmu."""
     return ROOT / "target" / "fmu" / "fmi3" / f"{Path(engine_file).stem}.fmu"
+
 
 RPM = 3.141592653589793 / 30.0  # rad/s per rpm
 

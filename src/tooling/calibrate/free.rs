@@ -5,7 +5,8 @@
 //! efficiency the scavenge pressure, the turbine's area the exhaust receiver pressure, its
 //! efficiency the temperature after it, the indicated efficiency the SFOC, the exhaust
 //! constant the receiver temperature, the VIT start of injection p_max, the compression ratio
-//! p_comp (where the scavenge pressure is measured too; else the reference's ratio stays). Shapes over load (the slope and curvature of eta_v, the compressor's part-load fall and
+//! p_comp (where the scavenge pressure is measured too; else the reference's ratio stays).
+//! Shapes over load (the slope and curvature of eta_v, the compressor's part-load fall and
 //! its peak's speed, the turbine's best blade speed ratio, the Wiebe law) are left as scaled:
 //! freed on two load points they run to their bounds (tried on the 7S80ME-C9), as the levels
 //! and the shapes trade against each other.
