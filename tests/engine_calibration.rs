@@ -328,7 +328,7 @@ fn residuals_alone(file: &EngineFile, cal: &Calibration, held_out: Option<f64>) 
 
 /// The calibrated 6S60MC from its files: the paper's Table 2 within 1 % in both couplings at
 /// every load, the project guide's part-load changes of the exhaust amount and temperature
-/// within its tolerances (the 50 % amount apart); the README's tables (fitted, and with 75 % held out) are what the shipped
+/// within its tolerances; the README's tables (fitted, and with 75 % held out) are what the shipped
 /// calibrations give.
 #[test]
 fn the_calibrated_6s60mc_meets_table_2_and_its_readme_tables() {
@@ -349,11 +349,10 @@ fn the_calibrated_6s60mc_meets_table_2_and_its_readme_tables() {
             }
         }
     }
-    // the project guide's part-load changes within the guide's tolerances, but for the 50 %
-    // exhaust amount: the README's "not met" line gives its error
+    // the project guide's part-load changes within the guide's tolerances
     let targets = targets::targets(&file);
     let values = model::evaluate(&file, &spec, &targets).unwrap();
-    for (t, v) in targets.iter().zip(values) {
+    for (t, &v) in targets.iter().zip(&values) {
         if !targets::against_mcr(t.key) {
             continue;
         }
@@ -364,13 +363,12 @@ fn the_calibrated_6s60mc_meets_table_2_and_its_readme_tables() {
             t.key,
             t.error_unit()
         );
-        let known_gap = t.load_percent == 50.0 && t.key == "specific_exhaust_gas_change_percent";
-        assert!(
-            known_gap || e.abs() <= tol,
-            "{} at {} %: {e:+.2}",
-            t.key,
-            t.load_percent
-        );
+        assert!(e.abs() <= tol, "{} at {} %: {e:+.2}", t.key, t.load_percent);
+    }
+    // and every other fitted quantity, the couplings' agreements included, within its own
+    for (t, &v) in targets.iter().zip(&values).filter(|(t, _)| t.fits(None)) {
+        let (e, tol) = (t.error(v), t.allowed(None));
+        assert!(e.abs() <= tol, "{} at {} %: {e:+.2}", t.key, t.load_percent);
     }
     let fitted = residuals_alone(&file, &companion, None);
     println!("{fitted}");

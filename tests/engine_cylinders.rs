@@ -584,3 +584,63 @@ fn closed_coupling_holds_dead_slow_without_hunting() {
         "cargo test --release --test engine_cylinders closed_coupling_holds_dead_slow",
     );
 }
+
+/// Every shipped engine in closed coupling on the propeller law holds its rack and speed under
+/// the default governor, from 30 % load to MCR: the fuel's delay of a firing interval is
+/// longer against the 7S80ME-C9.2's acceleration time than against the reference's, and with
+/// the reference's gain it hunted below 80 % load (the rack swept nearly its range); the gain's
+/// factor on the delay ratio (doc/MODEL.md (68)) holds it.
+#[test]
+fn closed_coupling_holds_every_engine_without_hunting() {
+    use marine_diesel::config::file::{data_sheets, load};
+    let mut quoted = String::new();
+    for sheet in data_sheets(std::path::Path::new("engines")).unwrap() {
+        let (_, spec) = load(&sheet).unwrap();
+        for load_pct in [30.0, 50.0, 75.0, 100.0] {
+            let speed = spec.propeller_law_speed(load_pct / 100.0);
+            let params = EngineParams {
+                initial_speed: speed,
+                cylinder_model: CylinderModel::CrankAngle,
+                cylinder_coupling: CylinderCoupling::Closed,
+                ..EngineParams::of(&spec)
+            };
+            let mut e = Engine::with_spec(spec.clone(), params).unwrap();
+            e.step(40.0);
+            let (mut lo, mut hi, mut mean) = (f64::INFINITY, 0.0f64, 0.0);
+            let k = 80;
+            for _ in 0..k {
+                e.step(0.25);
+                let o = e.outputs();
+                lo = lo.min(o.fuel_index_actual);
+                hi = hi.max(o.fuel_index_actual);
+                mean += o.shaft_speed / k as f64;
+            }
+            let line = format!(
+                "{} at {load_pct:3} %: rack {lo:.4}..{hi:.4}, mean speed {:.2} rpm (set {:.2}), \
+                 gain factor {:.3}",
+                spec.name,
+                mean / RPM,
+                speed / RPM,
+                spec.governor_delay_factor()
+            );
+            println!("{line}");
+            quoted.push_str(&line);
+            quoted.push('\n');
+            assert!(
+                hi - lo < 0.05 * hi,
+                "{} at {load_pct} %: rack {lo}..{hi}",
+                spec.name
+            );
+            assert!(
+                (mean / speed - 1.0).abs() < 0.01,
+                "{} at {load_pct} %",
+                spec.name
+            );
+        }
+    }
+    readme_section::hold(
+        "closed-every-engine",
+        &readme_section::fenced(&quoted),
+        "cargo test --release --test engine_cylinders closed_coupling_holds_every",
+    );
+}

@@ -34,6 +34,24 @@ fn reference_calibration() -> String {
     std::fs::read_to_string(engines("6S60MC.calibration.toml")).unwrap()
 }
 
+/// The reference calibration with the line of `key` (whatever its value) made `to(line)`.
+fn reference_calibration_with(key: &str, to: impl Fn(&str) -> String) -> String {
+    let text = reference_calibration();
+    let prefix = format!("{key} = ");
+    assert!(text.lines().any(|l| l.starts_with(&prefix)), "no {key}");
+    text.lines()
+        .map(|l| {
+            if l.starts_with(&prefix) {
+                to(l)
+            } else {
+                l.into()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+        + "\n"
+}
+
 /// The spec from the shipped 6S60MC files equals the default, field by field and bit for bit
 /// (the Debug text prints every f64 so that distinct bits read differently). The default takes
 /// its calibrated constants from the same companion file (config/reference.rs): a placeholder
@@ -53,7 +71,7 @@ fn the_6s60mc_files_are_the_default_engine() {
         .unwrap();
     assert_eq!(format!("{bare:?}"), format!("{d:?}"));
     // and the calibration's constants are what the spec takes: one changed moves that field
-    let cal = reference_calibration().replace("woschni_scale = 0.3\n", "woschni_scale = 0.5\n");
+    let cal = reference_calibration_with("woschni_scale", |_| "woschni_scale = 0.5".into());
     let moved = file.spec(Some(&Calibration::parse(&cal).unwrap())).unwrap();
     assert_eq!(moved.cylinder.woschni_scale, 0.5);
     let mut back = moved.clone();
@@ -226,36 +244,34 @@ fn a_bad_calibration_fails_the_whole_load() {
     std::fs::write(&sheet, REFERENCE_FILE).unwrap();
     let cal = dir.join("X.calibration.toml");
     let cases = [
+        ("woschni_scale", "woschni = 0.3", vec!["unknown", "woschni"]),
         (
-            "woschni_scale = 0.3\n",
-            "woschni = 0.3\n",
-            vec!["unknown", "woschni"],
-        ),
-        (
-            "compression_ratio = 18.715",
+            "compression_ratio",
             "compression_ratio = 40.0",
             vec!["cylinder.compression_ratio = 40", "8 to 30"],
         ),
         (
-            "bsr_opt = 0.70552\n",
-            "bsr_opt = 0.70552\nbypass_area_m2 = -0.003\n",
+            "bsr_opt",
+            "\nbypass_area_m2 = -0.003",
             vec!["turbine.bypass_area_m2 = -0.003", "0 to 1"],
         ),
     ];
-    for (from, to, parts) in cases {
-        std::fs::write(&cal, reference_calibration().replace(from, to)).unwrap();
+    for (key, to, parts) in cases {
+        // a line starting with a newline is added after the key's, else it replaces it
+        let text = reference_calibration_with(key, |l| match to.strip_prefix('\n') {
+            Some(added) => format!("{l}\n{added}"),
+            None => to.into(),
+        });
+        std::fs::write(&cal, text).unwrap();
         let e = load(&sheet).unwrap_err();
         println!("{e}");
         says(&e, &parts);
         says(&e, &["X.calibration.toml"]);
     }
     // a bypass's area for a sheet that declares no bypass: the sheet is named
-    let with_area = "bsr_opt = 0.70552\nbypass_area_m2 = 0.003\n";
-    std::fs::write(
-        &cal,
-        reference_calibration().replace("bsr_opt = 0.70552\n", with_area),
-    )
-    .unwrap();
+    let with_area =
+        reference_calibration_with("bsr_opt", |l| format!("{l}\nbypass_area_m2 = 0.003"));
+    std::fs::write(&cal, with_area).unwrap();
     let e = load(&sheet).unwrap_err();
     says(
         &e,

@@ -748,7 +748,13 @@ fn a_failed_jacket_water_pump_and_a_hot_oil_supply_raise_their_alarms() {
     let (ta, ja) = alarm_at.expect("no jacket water alarm");
     let (ts, js) = slowdown_at.expect("no slowdown");
     assert!(ja >= 90.0 && js >= 95.0 && ts > ta, "{ja} {js}");
-    assert!(ta > 60, "the jacket lags by minutes: alarm after {ta} s");
+    // the jacket's water and metal lag: the outlet's margin to the alarm (some 6 K at MCR,
+    // where the heat balance leaves the cylinders' walls) takes about a minute at a tenth of the
+    // flow, and the slowdown's 5 K more half a minute after it
+    assert!(
+        ta > 30 && ts > ta + 20,
+        "the jacket lags: alarm after {ta} s, slowdown {ts} s"
+    );
     assert!(o.shaft_speed < 0.5 * e.spec().rated.speed, "slowed down");
     // the pump back: the outlets fall below the alarm's hysteresis, the reset releases
     e.inputs.cooling = healthy;

@@ -566,6 +566,24 @@ impl EngineSpec {
         self.rated.speed * (30.0 / PI)
     }
 
+    /// The speed loop's delay ratio at MCR: the shaft's acceleration time J omega_r / tau_r
+    /// over the firing interval, the fuel's delay to the shaft (doc/MODEL.md (68)).
+    pub fn delay_ratio(&self) -> f64 {
+        let acceleration_time = self.shaft.inertia * self.rated.speed / self.rated_torque();
+        let firing_interval =
+            2.0 * PI * self.layout.strokes_factor / self.n_cyl() / self.rated.speed;
+        acceleration_time / firing_interval
+    }
+
+    /// The governor's gain factor of this engine (68): 1 for an engine whose delay ratio is
+    /// the reference's or more, falling with the square of the ratio below it, as the gain
+    /// schedule falls with the square of the speed.
+    pub fn governor_delay_factor(&self) -> f64 {
+        static REFERENCE: std::sync::OnceLock<f64> = std::sync::OnceLock::new();
+        let reference = *REFERENCE.get_or_init(|| EngineSpec::default().delay_ratio());
+        (self.delay_ratio() / reference).min(1.0).powi(2)
+    }
+
     /// Brake mean effective pressure at the rated point, Pa.
     pub fn rated_bmep(&self) -> f64 {
         self.rated_torque() * 2.0 * PI * self.layout.strokes_factor
@@ -705,6 +723,8 @@ pub struct Figures {
     pub inv_scavenge_volume: f64,
     pub inv_exhaust_volume: f64,
     pub inv_schedule_speed: f64,
+    /// `EngineSpec::governor_delay_factor`.
+    pub governor_delay_factor: f64,
     pub inv_tracking_time: f64,
     pub inv_friction_ramp: f64,
     pub inv_ignition_span: f64,
@@ -747,6 +767,7 @@ impl Prepared {
             inv_scavenge_volume: 1.0 / s.receivers.scavenge_volume,
             inv_exhaust_volume: 1.0 / s.receivers.exhaust_volume,
             inv_schedule_speed: 1.0 / g.schedule_speed,
+            governor_delay_factor: s.governor_delay_factor(),
             inv_tracking_time: 1.0 / g.tracking_time,
             inv_friction_ramp: 1.0 / s.friction.ramp_speed,
             inv_ignition_span: 1.0
@@ -779,6 +800,21 @@ impl Default for Prepared {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The governor's gain factor (68) is 1 on the reference and on an engine with a longer
+    /// acceleration time against its firing interval, and falls with the square of the ratio.
+    #[test]
+    fn the_gain_falls_with_the_square_of_the_delay_ratio() {
+        let r = EngineSpec::default();
+        assert_eq!(r.governor_delay_factor(), 1.0);
+        let mut light = r.clone();
+        light.shaft.inertia *= 0.5;
+        assert!((light.delay_ratio() / r.delay_ratio() - 0.5).abs() < 1e-12);
+        assert!((light.governor_delay_factor() - 0.25).abs() < 1e-12);
+        let mut more = r.clone();
+        more.layout.cylinders = 8;
+        assert_eq!(more.governor_delay_factor(), 1.0);
+    }
 
     /// The default is the 6S60MC of Table 1: 0.648 m^3 per cylinder, 18 bar BMEP at MCR.
     #[test]

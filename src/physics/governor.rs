@@ -41,10 +41,12 @@ pub fn torque_limit(omega: f64, s: &Prepared) -> f64 {
 /// that with a fixed gain the loop loses its phase margin at low speed (the crank-angle engine
 /// in closed coupling hunts; test `closed_coupling_holds_dead_slow_without_hunting`). Marine
 /// electronic governors schedule their gain on the speed for this reason (doc/MODEL.md (68)).
+/// The same delay, longer against the shaft's acceleration time on some engines than on the
+/// reference, takes the engine's gain down with the square of that ratio (`governor_delay_factor`).
 #[inline]
 pub fn gain_schedule(omega: f64, s: &Prepared) -> f64 {
     let x = clamp(omega * s.fig.inv_schedule_speed, 0.0, 1.0);
-    x * x
+    x * x * s.fig.governor_delay_factor
 }
 
 /// The governor. `enabled` false: rack = `fuel_index` (clamped), I tracks it (bumpless).

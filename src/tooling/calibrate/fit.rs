@@ -1,7 +1,9 @@
 //! The engine's fit: the free constants (normalised by their scales) moved by
 //! Levenberg-Marquardt on the relative residuals, in %, of the fitted quantities at the fitting
 //! points, with a weak pull towards the start values (so that a direction the data do not see
-//! stays where it was instead of drifting). The fitted constants are rounded to the digits the
+//! stays where it was instead of drifting), and where least squares leaves a fitted quantity
+//! outside its tolerance, a second stage that weighs each error beyond most of its tolerance
+//! heavily (kept where it meets more targets). The fitted constants are rounded to the digits the
 //! calibration file keeps, and the tables are computed with the rounded ones: the file gives
 //! what the table says.
 
@@ -20,15 +22,23 @@ pub const DIGITS: usize = 5;
 pub struct Settings {
     /// Residual, %, that one scale's move of a constant away from its start value costs.
     pub prior_weight: f64,
-    /// Iterations at most (each a Jacobian and one or more trial steps).
+    /// Iterations at most (each a Jacobian and one or more trial steps), per stage.
     pub max_iterations: usize,
+    /// Weight of a fitted quantity's error beyond `GOAL_START` of its tolerance, in the second
+    /// stage (run where the least-squares fit leaves a fitted quantity outside its tolerance).
+    pub goal_weight: f64,
 }
+
+/// Share of its tolerance where a fitted quantity's goal term starts: the second stage aims a
+/// little inside the tolerance, so that the rounded constants stay inside it.
+pub const GOAL_START: f64 = 0.9;
 
 impl Default for Settings {
     fn default() -> Self {
         Settings {
             prior_weight: 0.3,
             max_iterations: 20,
+            goal_weight: 10.0,
         }
     }
 }
@@ -129,6 +139,75 @@ fn freeing(f: &Free, fitting: &[Target]) -> Freeing {
     }
 }
 
+/// How many of the first `m` residuals (the fitted quantities, in tolerances) lie outside.
+fn outside(r: &[f64], m: usize) -> usize {
+    r[..m].iter().filter(|e| e.abs() > FITTED_TOL).count()
+}
+
+/// The fit in its stages. Least squares shares the misfit; the goal terms (`residuals`'
+/// second argument their weight) weigh each error beyond GOAL_START of its tolerance, so that
+/// the fit meets every target it can before it shares what it cannot. From a start that meets
+/// every target the fit has them from the outset; from one that does not, plain least squares
+/// first (from a far start the goal terms' steep walls hold the fit in a poor minimum), then
+/// the goal terms from where it ends if it leaves a fitted quantity outside, kept only where
+/// they leave fewer outside (else they have only moved the misfit).
+fn staged_fit<F>(
+    residuals: &F,
+    n: usize,
+    m: usize,
+    options: &lm::Options,
+    goal: f64,
+    progress: &mut impl FnMut(&str),
+    line: &impl Fn(&Iteration) -> String,
+) -> Result<lm::Fit, String>
+where
+    F: Fn(&[f64], f64) -> Result<Vec<f64>, String> + Sync,
+{
+    let x0 = vec![0.0; n];
+    let start_meets = goal > 0.0 && outside(&residuals(&x0, 0.0)?, m) == 0;
+    let weight = if start_meets { goal } else { 0.0 };
+    let first = lm::levenberg_marquardt(
+        |u: &[f64]| residuals(u, weight),
+        &x0,
+        options,
+        |it| progress(&line(it)),
+    )?;
+    let before = outside(&first.residuals, m);
+    if goal <= 0.0 || start_meets || before == 0 {
+        return Ok(first);
+    }
+    progress(&format!(
+        "second stage: a fitted quantity is outside its tolerance; each error beyond {:.0} % \
+         of its tolerance weighs {goal} times",
+        GOAL_START * 100.0,
+    ));
+    let second = lm::levenberg_marquardt(
+        |u: &[f64]| residuals(u, goal),
+        &first.x,
+        options,
+        |it| progress(&line(it)),
+    )?;
+    let after = outside(&second.residuals, m);
+    let (iterations, evaluations) = (
+        first.iterations + second.iterations,
+        first.evaluations + second.evaluations,
+    );
+    let kept = if after < before {
+        second
+    } else {
+        progress(&format!(
+            "second stage: {after} fitted quantities outside their tolerance against least \
+             squares' {before}: least squares kept"
+        ));
+        first
+    };
+    Ok(lm::Fit {
+        iterations,
+        evaluations,
+        ..kept
+    })
+}
+
 /// Calibrate the engine of `file` from the calibration `start` (its companion file's, or none)
 /// on its measured points, leaving out the point at `hold_out` % load. `progress` gets a line
 /// per iteration.
@@ -195,13 +274,20 @@ pub fn calibrate(
             .collect()
     };
     let spec_of = |vals: &[f64]| file.spec(Some(&with_values(start, &base, &frees, vals)));
-    let residuals = |u: &[f64]| -> Result<Vec<f64>, String> {
+    // The errors in units of their tolerances (FITTED_TOL each), then with `goal` > 0 each
+    // one's excess beyond GOAL_START of it, weighted by `goal`, then the pull to the start.
+    let residuals = |u: &[f64], goal: f64| -> Result<Vec<f64>, String> {
         let model = evaluate(file, &spec_of(&values(u))?, &fitting)?;
         let mut r: Vec<f64> = fitting
             .iter()
             .zip(&model)
             .map(|(t, &m)| t.error(m) * FITTED_TOL / t.tolerance(FITTED_TOL))
             .collect();
+        if goal > 0.0 {
+            let excess = |e: f64| goal * e.signum() * (e.abs() - GOAL_START * FITTED_TOL).max(0.0);
+            let goals: Vec<f64> = r.iter().map(|&e| excess(e)).collect();
+            r.extend(goals);
+        }
         r.extend(u.iter().map(|u| settings.prior_weight * u));
         Ok(r)
     };
@@ -230,9 +316,15 @@ pub fn calibrate(
             it.number, it.lambda, it.evaluations
         )
     };
-    let fit = lm::levenberg_marquardt(residuals, &vec![0.0; frees.len()], &options, |it| {
-        progress(&line(it))
-    })?;
+    let fit = staged_fit(
+        &residuals,
+        frees.len(),
+        m,
+        &options,
+        settings.goal_weight,
+        &mut progress,
+        &line,
+    )?;
     let fitted: Vec<f64> = values(&fit.x).into_iter().map(round).collect();
     let mut calibration = with_values(start, &base, &frees, &fitted);
     // the VIT level is written as its three points: round those too

@@ -138,7 +138,7 @@ pub const ALL: &[Free] = &[
         set: |c, _, v| c.combustion.eta_i_peak = Some(v),
         scale: Scale::Relative(0.05),
         bounds: (0.35, 0.70),
-        informed_by: &["sfoc_g_kWh"],
+        informed_by: &["sfoc_g_kWh", RACK_AGREEMENT],
         ..BASE
     },
     Free {
