@@ -133,6 +133,25 @@ fn a_bypass_opening_outside_its_range_is_refused() {
     assert_eq!(s.turbine.bypass_area, 0.0);
 }
 
+/// A sheet's friction at MCR replaces the reference's level (doc/MODEL.md (31)); outside 0.3 to
+/// 3 bar it is refused with its key and range.
+#[test]
+fn a_friction_at_mcr_is_taken_and_checked() {
+    let bl = "[blowers]\n";
+    let with = |bar: &str| format!("[friction]\nfmep_at_mcr_bar = {bar}\nsource = \"s\"\n\n{bl}");
+    let text = REFERENCE_FILE.replacen(bl, &with("1.0"), 1);
+    let s = EngineFile::parse(&text).unwrap().spec(None).unwrap();
+    assert_eq!(s.friction.rated_fmep, 1.0e5);
+    assert_ne!(EngineSpec::default().friction.rated_fmep, 1.0e5);
+    for bad in ["0.1", "4"] {
+        let e = refused(bl, &with(bad));
+        says(
+            &e,
+            &[&format!("friction.fmep_at_mcr_bar = {bad}"), "0.3 to 3 bar"],
+        );
+    }
+}
+
 #[test]
 fn an_unknown_key_is_named() {
     let e = refused("bore_m = 0.600\n", "bore_m = 0.600\nbore_mm = 600\n");

@@ -33,6 +33,9 @@ pub struct EngineFile {
     pub turbocharger: Turbocharger,
     pub cooler: CoolerData,
     pub blowers: BlowerData,
+    /// The friction at MCR, where the source gives it (else the reference's mean effective
+    /// pressure, which the scaling keeps).
+    pub friction: Option<FrictionData>,
     /// Measured points, in rising load.
     #[serde(default)]
     pub measured: Vec<Measured>,
@@ -107,6 +110,18 @@ pub struct CoolerData {
     pub effectiveness: f64,
     pub source: String,
 }
+
+/// The friction mean effective pressure at MCR (doc/MODEL.md (31)); its shape over speed stays
+/// the reference's.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FrictionData {
+    pub fmep_at_mcr_bar: f64,
+    pub source: String,
+}
+
+/// Friction mean effective pressures a sheet may give at MCR, bar.
+pub const FMEP_AT_MCR_BAR: (f64, f64) = (0.3, 3.0);
 
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -327,6 +342,16 @@ impl EngineFile {
             " Pa",
         )?;
         within("cooler.effectiveness", c.effectiveness, 0.1, 1.0, "")?;
+        if let Some(f) = &self.friction {
+            let (lo, hi) = FMEP_AT_MCR_BAR;
+            within(
+                "friction.fmep_at_mcr_bar",
+                f.fmep_at_mcr_bar,
+                lo,
+                hi,
+                " bar",
+            )?;
+        }
         let b = &self.blowers;
         within("blowers.count", b.count as f64, 1.0, 4.0, "")?;
         within(
@@ -474,6 +499,9 @@ fn scaled(r: &EngineSpec, rf: &EngineFile, f: &EngineFile) -> EngineSpec {
     s.cooler.effectiveness = f.cooler.effectiveness;
     s.blowers.on_below = f.blowers.on_below_pa_gauge;
     s.blowers.off_above = f.blowers.off_above_pa_gauge;
+    if let Some(fr) = &f.friction {
+        s.friction.rated_fmep = fr.fmep_at_mcr_bar * 1e5;
+    }
     // (155) the sheet's bypass (its area is the calibration's)
     if let Some(b) = &f.turbocharger.bypass {
         s.turbine.bypass_opens_at = b.opens_at_load_percent / 100.0;
