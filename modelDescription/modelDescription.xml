@@ -301,7 +301,7 @@
     <ScalarVariable name="coolingWaterTemperature" valueReference="15" description="Intercooler cooling water inlet temperature" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="ThermodynamicTemperature" unit="K" displayUnit="degC" start="298.15" min="273" max="320"/>
     </ScalarVariable>
-    <ScalarVariable name="governorGain" valueReference="18" description="PI governor gain: rack per unit relative speed error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="governorGain" valueReference="18" description="PI governor gain: rack per unit relative speed error, at full schedule (lower below the schedule speed, and on an engine whose fuel delay is long against its shaft&apos;s acceleration time, doc/MODEL.md (68))" causality="parameter" variability="fixed" initial="exact">
       <Real start="15" min="0.1" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="governorIntegralTime" valueReference="19" description="PI governor integral time" causality="parameter" variability="fixed" initial="exact">

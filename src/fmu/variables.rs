@@ -423,7 +423,9 @@ pub fn rows(spec: &EngineSpec) -> Table {
         Parameter,
         Dimensionless,
         None,
-        "PI governor gain: rack per unit relative speed error",
+        "PI governor gain: rack per unit relative speed error, at full schedule (lower below \
+         the schedule speed, and on an engine whose fuel delay is long against its shaft's \
+         acceleration time, doc/MODEL.md (68))",
         limits::GOVERNOR_GAIN,
         |e, _| e.params.governor_gain,
         |e, _, v| e.params.governor_gain = v,
